@@ -1,7 +1,9 @@
 //! Planning to a pose goal: the shortest-branch choice (the start's branch for regular moves,
 //! never a longer one), the length bound it prunes with, and every error of a bad pose goal.
 
-use geotraj::geodesic::{path_length, solve_geodesic, BoundaryValueOptions, Integrator};
+use geotraj::geodesic::{
+    path_length, solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, Integrator,
+};
 use geotraj::goal::{
     goal_candidates, length_lower_bound, solve_to_pose, BranchOutcome, CandidateLabel, GoalOptions,
     MetricUsed,
@@ -420,13 +422,14 @@ fn invalid_options_and_unreachable_branches_are_errors() {
         solve_to_pose(&robot, &metric, &outside, &pose, &GoalOptions::default()),
         Err(Error::OutsideLimits { joint: 1, .. })
     ));
-    // No Newton iteration allowed, a metric whose closed-form start is not exact, and no
-    // regularized retry: no branch can be reached.
+    // Shooting with no Newton iteration allowed, a metric whose closed-form start is not
+    // exact, and no regularized retry: no branch can be reached.
     let mixed = Metric::pose(1e-3).plus(1.0, MetricTerm::Joint(JointMetric::identity(6)));
     let none = GoalOptions {
         regularization: None,
         boundary_value: BoundaryValueOptions {
             max_iterations: 0,
+            method: BoundaryValueMethod::Shooting,
             ..Default::default()
         },
         ..Default::default()

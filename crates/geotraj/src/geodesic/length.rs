@@ -1,18 +1,8 @@
 //! The length of a path in a metric: `integral sqrt(v^T G(q) v) ds`.
 
-use super::path::GeodesicPath;
+use super::path::{gauss_legendre_3, GeodesicPath};
 use crate::metric::{metric_tensor, Metric};
 use crate::robot::Robot;
-
-/// Nodes (in `[0, 1]`) and weights of 3-point Gauss-Legendre quadrature, exact for degree 5.
-fn gauss_legendre_3() -> [(f64, f64); 3] {
-    let d = 0.5 * 0.6f64.sqrt();
-    [
-        (0.5 - d, 5.0 / 18.0),
-        (0.5, 8.0 / 18.0),
-        (0.5 + d, 5.0 / 18.0),
-    ]
-}
 
 /// The metric speed `sqrt(v^T G(q) v)` (constant along a geodesic).
 pub fn metric_speed(robot: &Robot, metric: &Metric, q: &[f64], v: &[f64]) -> f64 {
@@ -21,20 +11,18 @@ pub fn metric_speed(robot: &Robot, metric: &Metric, q: &[f64], v: &[f64]) -> f64
     g.quadratic_form(&v, &v).max(0.0).sqrt()
 }
 
-/// Length of `path` in `metric`, by 3-point Gauss-Legendre quadrature on every integrator
-/// step, with the largest relative deviation of the metric speed from its mean (a geodesic has
-/// constant speed, so this measures the integration's fidelity).
+/// Length of `path` in `metric`, by its own quadrature ([`GeodesicPath::quadrature`]), with
+/// the largest relative deviation of the metric speed from its mean (a geodesic has constant
+/// speed, so this measures the solution's fidelity).
 pub fn path_length(robot: &Robot, metric: &Metric, path: &GeodesicPath) -> (f64, f64) {
     let mut length = 0.0;
     let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
-    for step in path.steps() {
-        for (x, w) in gauss_legendre_3() {
-            let y = step.eval(step.s0 + x * step.h);
-            let speed = metric_speed(robot, metric, &y.q, &y.v);
-            lo = lo.min(speed);
-            hi = hi.max(speed);
-            length += w * step.h * speed;
-        }
+    for (s, w) in path.quadrature() {
+        let y = path.eval(s);
+        let speed = metric_speed(robot, metric, &y.q, &y.v);
+        lo = lo.min(speed);
+        hi = hi.max(speed);
+        length += w * speed;
     }
     let spread = if length > 0.0 {
         (hi - lo) / length

@@ -5,6 +5,9 @@
 //! a trajectory ([`crate::trajectory`]). A geodesic traversed at uniform speed `s = t / T` is the
 //! paper's motion.
 
+mod boundary_value;
+mod chebyshev;
+mod collocation;
 mod dopri5;
 mod initial_guess;
 mod integrator;
@@ -17,14 +20,17 @@ mod singular_stop;
 mod state;
 mod system;
 
+pub use boundary_value::{
+    solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess,
+    SolveReport, SolvedBy,
+};
+pub use chebyshev::ChebyshevGrid;
+pub use collocation::{solve_by_collocation, CollocationOptions, CollocationSolution};
 pub use dopri5::Dopri5Options;
 pub use initial_guess::{closed_form_initial_velocity, joint_line_velocity};
 pub use integrator::{integrate, integrate_on_grid, Integration, Integrator};
 pub use length::{joint_line_length, metric_speed, path_length};
 pub use path::{GeodesicPath, PathStep};
-pub use shooting::{
-    solve_geodesic, BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess, SolveReport,
-};
 pub use singular_stop::{check_metric_rank, is_pure_pose, locate_singularity, pose_twist_weights};
 pub use state::PathState;
 pub use system::{GeodesicSystem, Guards};

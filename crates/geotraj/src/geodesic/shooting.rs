@@ -5,97 +5,21 @@
 //! the shooting map on a frozen coarse step sequence ([`super::sensitivity`]), kept up to date
 //! by Broyden's updates while they converge fast.
 
+use super::boundary_value::{
+    BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess, SolveReport, SolvedBy,
+};
 use super::dopri5::Dopri5Options;
 use super::initial_guess::{closed_form_initial_velocity, joint_line_velocity};
 use super::integrator::{integrate, integrate_path_on_grid, Integration, Integrator};
 use super::path::GeodesicPath;
 use super::sensitivity::{broyden_update, shooting_jacobian};
-use super::singular_stop::{check_metric_rank, locate_singularity};
+use super::singular_stop::locate_singularity;
 use super::state::PathState;
 use super::system::{GeodesicSystem, Guards};
 use crate::error::Error;
 use crate::linalg::{JointMatrix, JointVector, Lu};
 use crate::metric::Metric;
 use crate::robot::Robot;
-
-/// Where Newton starts.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum InitialGuess {
-    /// The closed form of design.md section 4 (falls back to the joint line if it fails).
-    ClosedForm,
-    /// `v0 = q1 - q0` (the naive start).
-    JointLine,
-    /// A given `v0` (per unit path parameter).
-    Given(JointVector),
-}
-
-/// Options of [`solve_geodesic`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BoundaryValueOptions {
-    /// The integrator.
-    pub integrator: Integrator,
-    /// Largest accepted endpoint error `|q(1) - q1|_inf` (rad or m).
-    pub tolerance: f64,
-    /// Most Newton iterations.
-    pub max_iterations: usize,
-    /// The start of Newton.
-    pub initial_guess: InitialGuess,
-    /// Singularity and runaway guards.
-    pub guards: Guards,
-}
-
-impl Default for BoundaryValueOptions {
-    fn default() -> Self {
-        BoundaryValueOptions {
-            integrator: Integrator::default(),
-            tolerance: 1e-10,
-            max_iterations: 30,
-            initial_guess: InitialGuess::ClosedForm,
-            guards: Guards::default(),
-        }
-    }
-}
-
-/// Which start Newton used.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum GuessUsed {
-    /// The closed form.
-    ClosedForm,
-    /// The joint line.
-    JointLine,
-    /// The caller's.
-    Given,
-}
-
-/// How the solve went.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SolveReport {
-    /// Newton iterations (0 when the start already met the tolerance).
-    pub iterations: usize,
-    /// Final `|q(1) - q1|_inf`.
-    pub residual: f64,
-    /// The start used.
-    pub guess: GuessUsed,
-    /// Why the closed-form start was abandoned, if it was.
-    pub guess_failure: Option<Error>,
-    /// Integrator steps of the final path.
-    pub steps: usize,
-    /// Right-hand-side evaluations, all integrations included.
-    pub evaluations: usize,
-}
-
-/// A solved geodesic: the dense path on `s in [0, 1]` and its initial velocity.
-#[derive(Clone, Debug)]
-pub struct Geodesic {
-    /// `s -> (q, dq/ds)`.
-    pub path: GeodesicPath,
-    /// `dq/ds` at `s = 0`.
-    pub initial_velocity: JointVector,
-    /// Goal configuration.
-    pub goal: JointVector,
-    /// How the solve went.
-    pub report: SolveReport,
-}
 
 /// A residual above this counts as far from the goal (rad).
 const FAR_RESIDUAL: f64 = 1e-4;
@@ -162,51 +86,9 @@ fn residual_of(path: &GeodesicPath, q1: &JointVector) -> JointVector {
     path.end().q.sub(q1)
 }
 
-/// Solves the geodesic boundary-value problem from `q0` to `q1` in `metric`.
-///
-/// The first integration from the closed-form start follows the straight tool line
-/// (design.md section 4), so it doubles as the scan of that line for singularities: when it
-/// stops (runaway joint speed or singular `G`) and the solve then fails, the error is an
-/// [`Error::Singularity`] naming the singularity where the straight line stopped.
-///
-/// Errors: wrong lengths or non-finite values, invalid metric or options, a pose-only metric
-/// on a robot with more than 6 joints ([`Error::RankDeficientMetric`]), a singularity that no
-/// damped Newton step avoids ([`Error::Singularity`], with the runaway or singular-metric stop
-/// as its cause), and non-convergence (with the residual).
-pub fn solve_geodesic(
-    robot: &Robot,
-    metric: &Metric,
-    q0: &[f64],
-    q1: &[f64],
-    options: &BoundaryValueOptions,
-) -> Result<Geodesic, Error> {
-    let q0 = robot.check_joint_values("start", q0)?;
-    let q1 = robot.check_joint_values("goal", q1)?;
-    metric.validate(robot)?;
-    check_metric_rank(robot, metric)?;
-    options.integrator.validate()?;
-    Error::require_positive(
-        "boundary-value tolerance",
-        "positive and finite",
-        options.tolerance,
-    )?;
-    let mut line_failure = None;
-    match shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure) {
-        Ok(g) => Ok(g),
-        Err(
-            e
-            @ (Error::Runaway { .. } | Error::SingularMetric { .. } | Error::NoConvergence { .. }),
-        ) => Err(match line_failure {
-            Some(located @ Error::Singularity { .. }) => located,
-            _ => locate_singularity(robot, metric, e, false),
-        }),
-        Err(e) => Err(e),
-    }
-}
-
 /// Newton on the shooting map from the requested start; `line_failure` receives the located
 /// failure of the closed-form (straight-line) start, if it failed.
-fn shoot_with_newton(
+pub(super) fn shoot_with_newton(
     robot: &Robot,
     metric: &Metric,
     q0: &JointVector,
@@ -409,7 +291,7 @@ fn shoot_with_newton(
             }
         }
     }
-    let steps = run.path.steps().len();
+    let steps = run.path.grid().len() - 1;
     Ok(Geodesic {
         path: run.path,
         initial_velocity: v,
@@ -421,6 +303,8 @@ fn shoot_with_newton(
             guess_failure,
             steps,
             evaluations,
+            method: SolvedBy::Shooting,
+            collocation_failure: None,
         },
     })
 }

@@ -188,15 +188,6 @@ fn metric_failure(e: &Error) -> bool {
     )
 }
 
-/// Largest `|dq/ds|` over the step points of the path.
-fn peak_path_speed(geodesic: &Geodesic) -> f64 {
-    let steps = geodesic.path.steps();
-    steps
-        .iter()
-        .map(|st| st.c[0].v.max_abs())
-        .fold(geodesic.path.end().v.max_abs(), f64::max)
-}
-
 /// Plans from the configuration `q0` to the tool pose `pose` (world frame): every
 /// inverse-kinematics solution is a candidate ([`goal_candidates`]), the geodesic to each is
 /// solved (given metric first, then `metric + lambda * joint` where it fails), and the
@@ -329,7 +320,7 @@ pub fn solve_to_pose(
                     .as_ref()
                     .map(|m| path_length(robot, m, &geodesic.path).0);
                 BranchOutcome::Solved(Box::new(SolvedBranch {
-                    peak_path_speed: peak_path_speed(&geodesic),
+                    peak_path_speed: geodesic.path.peak_speed(),
                     geodesic,
                     metric: used,
                     given_metric_failure,

@@ -52,6 +52,17 @@ impl JointVector {
         v
     }
 
+    /// `self += k * x` over the whole inline storage: entries past `len` are zero in every
+    /// vector, so this equals the update of the first `len` entries, with a fixed trip count
+    /// that vectorizes (the collocation's matrix products).
+    #[inline]
+    pub fn accumulate(&mut self, k: f64, x: &JointVector) {
+        debug_assert_eq!(self.len, x.len);
+        for (a, b) in self.data.iter_mut().zip(&x.data) {
+            *a += k * b;
+        }
+    }
+
     /// Dot product.
     pub fn dot(&self, other: &JointVector) -> f64 {
         self.iter().zip(other.iter()).map(|(a, b)| a * b).sum()

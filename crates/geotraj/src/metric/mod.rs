@@ -396,6 +396,64 @@ pub fn geodesic_acceleration(
         .scaled(-1.0))
 }
 
+/// The covariant residual `G(q) qdd + b(q, qd)` of a path with velocity `qd` and acceleration
+/// `qdd` at `q`: zero exactly on a geodesic (eq. 5 multiplied by `G`). Computed without forming
+/// `G`: for the pose terms `J^T W (J qdd + Jdot qd)` (the tool's acceleration pulled back), for
+/// the joint terms `K qdd`, and for the kinetic term inverse dynamics without gravity
+/// `M qdd + C qd` by one Newton-Euler pass. It is what collocation drives to zero; for the
+/// kinetic metric it is the joint torque the motion would need. Allocates nothing.
+///
+/// # Panics
+/// If `q`, `qd` or `qdd` do not have `robot.dof()` entries.
+pub fn geodesic_residual(
+    robot: &Robot,
+    metric: &Metric,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> JointVector {
+    let frames = chain_frames(robot, q);
+    let n = frames.dof();
+    let mut r = JointVector::zeros(n);
+    if let Some(w) = metric.pose_weights() {
+        let jac = jacobian(&frames);
+        let mut acc = velocity_product(&frames, qd);
+        let (l, a) = jac.mul_vector(qdd);
+        acc.linear += l;
+        acc.angular += a;
+        r = weighted_jt(w, &jac, &acc.linear, &acc.angular);
+    }
+    for t in &metric.terms {
+        if let MetricTerm::Joint(k) = &t.term {
+            for i in 0..n {
+                r[i] += t.weight * k.weights[i] * qdd[i];
+            }
+        }
+    }
+    if let Some(w) = metric.kinetic_weight() {
+        let chain = SpatialChain::from_frames(robot, &frames);
+        r = r.add_scaled(
+            w,
+            &recursive_newton_euler(&chain, qd, qdd, Vector3::zeros()),
+        );
+    }
+    r
+}
+
+/// `G(q)` factored in place (it then holds its Cholesky factor `L`, for
+/// [`crate::linalg::cholesky::solve_factored`]), with the singularity test of
+/// [`MetricFactor::new`].
+pub fn factored_metric_tensor(
+    robot: &Robot,
+    metric: &Metric,
+    q: &[f64],
+    threshold: f64,
+) -> Result<JointMatrix, MetricSingularity> {
+    let mut g = metric_tensor(robot, metric, q);
+    MetricFactor::new(&mut g, threshold)?;
+    Ok(g)
+}
+
 /// Acceleration and jerk of the geodesic through one state, and the tool's motion along it
 /// (derivatives with respect to the geodesic's own parameter).
 #[derive(Clone, Copy, Debug)]

@@ -315,7 +315,7 @@ impl StepInterpolant {
 /// Samples `geodesic` over `[0, T]` at `options.rate`, with all derivatives.
 ///
 /// Acceleration, jerk and the tool's motion are evaluated exactly (as by [`sample_at`]) at the
-/// integrator's step boundaries; in between, each joint follows the septic Hermite polynomial
+/// integrator's step boundaries (collocation: [`crate::geodesic::GeodesicPath::interpolation_nodes`]); in between, each joint follows the septic Hermite polynomial
 /// through `(q, dq/ds, d2q/ds2, d3q/ds3)` at both ends of its step, and the tool's velocity the
 /// quintic one through its velocity, acceleration and jerk (errors `O(h^8)` in `q` and `O(h^5)`
 /// in the jerk for a step of length `h`; `tests/sampling.rs` holds them against [`sample_at`]).
@@ -331,8 +331,8 @@ pub fn sample_trajectory(
     let n = robot.dof();
     // The nodes are the integrator's own points: there (q, v) carry the integration's full
     // accuracy (the dense output in between is less accurate, and differentiating it would
-    // amplify that).
-    let grid = geodesic.path.grid();
+    // amplify that). A collocation polynomial is exact everywhere; its nodes are refined.
+    let grid = geodesic.path.interpolation_nodes();
     let nodes = grid
         .iter()
         .map(|&s| exact_point(robot, metric, geodesic, guards, s))

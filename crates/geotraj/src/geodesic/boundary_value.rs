@@ -1,0 +1,251 @@
+//! The boundary-value problem: the geodesic from `q0` (s = 0) to `q1` (s = 1) in a metric, by
+//! shooting ([`super::shooting`]) or Chebyshev collocation ([`super::collocation`]).
+
+use super::collocation::{solve_by_collocation, CollocationOptions, CollocationSolution};
+use super::integrator::Integrator;
+use super::path::GeodesicPath;
+use super::shooting::shoot_with_newton;
+use super::singular_stop::{check_metric_rank, is_pure_pose, locate_singularity};
+use super::system::Guards;
+use crate::error::Error;
+use crate::linalg::JointVector;
+use crate::metric::{Metric, MetricTerm};
+use crate::robot::Robot;
+
+/// Where Newton starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum InitialGuess {
+    /// The closed form of design.md section 4 (falls back to the joint line if it fails).
+    ClosedForm,
+    /// `v0 = q1 - q0` (the naive start).
+    JointLine,
+    /// A given `v0` (per unit path parameter).
+    Given(JointVector),
+}
+
+/// Options of [`solve_geodesic`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundaryValueOptions {
+    /// The integrator.
+    pub integrator: Integrator,
+    /// Largest accepted endpoint error `|q(1) - q1|_inf` (rad or m).
+    pub tolerance: f64,
+    /// Most Newton iterations.
+    pub max_iterations: usize,
+    /// The start of Newton.
+    pub initial_guess: InitialGuess,
+    /// Singularity and runaway guards.
+    pub guards: Guards,
+    /// Shooting, collocation, or the choice below.
+    pub method: BoundaryValueMethod,
+    /// The collocation's options (when it is used).
+    pub collocation: CollocationOptions,
+}
+
+/// How the boundary-value problem is solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoundaryValueMethod {
+    /// Collocation for sums of terms and the kinetic metric (no exact closed-form start
+    /// exists for them), falling back to shooting when it fails; shooting for pose-only
+    /// metrics (the closed-form start follows the geodesic), joint-only metrics (the joint
+    /// line is the geodesic), RK4 (the paper's method) and a given initial velocity.
+    Auto,
+    /// Single shooting with damped Newton steps ([`super::shooting`]).
+    Shooting,
+    /// Chebyshev collocation only ([`super::collocation`]); its failure is the error.
+    Collocation,
+}
+
+impl Default for BoundaryValueOptions {
+    fn default() -> Self {
+        BoundaryValueOptions {
+            integrator: Integrator::default(),
+            tolerance: 1e-10,
+            max_iterations: 30,
+            initial_guess: InitialGuess::ClosedForm,
+            guards: Guards::default(),
+            method: BoundaryValueMethod::Auto,
+            collocation: CollocationOptions::default(),
+        }
+    }
+}
+
+/// Which start Newton used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GuessUsed {
+    /// The closed form.
+    ClosedForm,
+    /// The joint line.
+    JointLine,
+    /// The caller's.
+    Given,
+}
+
+/// How the solve went.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolveReport {
+    /// Newton iterations (0 when the start already met the tolerance), or collocation
+    /// iterations at all degrees.
+    pub iterations: usize,
+    /// Final `|q(1) - q1|_inf`.
+    pub residual: f64,
+    /// The start used.
+    pub guess: GuessUsed,
+    /// Why the closed-form start was abandoned, if it was.
+    pub guess_failure: Option<Error>,
+    /// Integrator steps of the final path.
+    pub steps: usize,
+    /// Right-hand-side evaluations, all integrations included (for collocation: residual
+    /// evaluations).
+    pub evaluations: usize,
+    /// The method that produced the path.
+    pub method: SolvedBy,
+    /// Why collocation was abandoned for shooting, if it was.
+    pub collocation_failure: Option<Error>,
+}
+
+/// The method that produced a geodesic.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SolvedBy {
+    /// Shooting: `residual` is the endpoint error, `steps` the integrator's steps.
+    Shooting,
+    /// Collocation: the endpoints are exact (`residual` is 0); `steps` is the degree.
+    Collocation {
+        /// The polynomial degree.
+        degree: usize,
+        /// The last correction `|dQ|_inf` (rad or m).
+        correction: f64,
+        /// The size of the last two Chebyshev coefficients (rad or m).
+        tail: f64,
+    },
+}
+
+/// A solved geodesic: the dense path on `s in [0, 1]` and its initial velocity.
+#[derive(Clone, Debug)]
+pub struct Geodesic {
+    /// `s -> (q, dq/ds)`.
+    pub path: GeodesicPath,
+    /// `dq/ds` at `s = 0`.
+    pub initial_velocity: JointVector,
+    /// Goal configuration.
+    pub goal: JointVector,
+    /// How the solve went.
+    pub report: SolveReport,
+}
+
+/// Solves the geodesic boundary-value problem from `q0` to `q1` in `metric`.
+///
+/// The first integration from the closed-form start follows the straight tool line
+/// (design.md section 4), so it doubles as the scan of that line for singularities: when it
+/// stops (runaway joint speed or singular `G`) and the solve then fails, the error is an
+/// [`Error::Singularity`] naming the singularity where the straight line stopped.
+///
+/// Errors: wrong lengths or non-finite values, invalid metric or options, a pose-only metric
+/// on a robot with more than 6 joints ([`Error::RankDeficientMetric`]), a singularity that no
+/// damped Newton step avoids ([`Error::Singularity`], with the runaway or singular-metric stop
+/// as its cause), and non-convergence (with the residual).
+pub fn solve_geodesic(
+    robot: &Robot,
+    metric: &Metric,
+    q0: &[f64],
+    q1: &[f64],
+    options: &BoundaryValueOptions,
+) -> Result<Geodesic, Error> {
+    let q0 = robot.check_joint_values("start", q0)?;
+    let q1 = robot.check_joint_values("goal", q1)?;
+    metric.validate(robot)?;
+    check_metric_rank(robot, metric)?;
+    options.integrator.validate()?;
+    Error::require_positive(
+        "boundary-value tolerance",
+        "positive and finite",
+        options.tolerance,
+    )?;
+    let collocation_failure = match choose_method(metric, options) {
+        BoundaryValueMethod::Shooting | BoundaryValueMethod::Auto => None,
+        BoundaryValueMethod::Collocation => {
+            Error::require_positive(
+                "collocation tolerance",
+                "positive and finite",
+                options.collocation.tolerance,
+            )?;
+            let speed_limit = options.guards.runaway_factor * q1.sub(&q0).max_abs().max(1e-3);
+            match solve_by_collocation(robot, metric, &q0, &q1, &options.collocation, speed_limit) {
+                Ok(c) => return Ok(collocated(c, q1)),
+                Err(e) if options.method == BoundaryValueMethod::Collocation => {
+                    return Err(match e {
+                        e @ Error::SingularMetric { .. } => {
+                            locate_singularity(robot, metric, e, false)
+                        }
+                        e => e,
+                    })
+                }
+                Err(e) => Some(e),
+            }
+        }
+    };
+    let mut line_failure = None;
+    let shot =
+        shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure).map(|mut g| {
+            g.report.collocation_failure = collocation_failure;
+            g
+        });
+    match shot {
+        Ok(g) => Ok(g),
+        Err(
+            e
+            @ (Error::Runaway { .. } | Error::SingularMetric { .. } | Error::NoConvergence { .. }),
+        ) => Err(match line_failure {
+            Some(located @ Error::Singularity { .. }) => located,
+            _ => locate_singularity(robot, metric, e, false),
+        }),
+        Err(e) => Err(e),
+    }
+}
+
+/// The method [`solve_geodesic`] uses: `Auto` resolved (to `Shooting` or `Collocation`).
+fn choose_method(metric: &Metric, options: &BoundaryValueOptions) -> BoundaryValueMethod {
+    match options.method {
+        BoundaryValueMethod::Auto => {
+            let constant = metric
+                .terms()
+                .iter()
+                .all(|t| matches!(t.term, MetricTerm::Joint(_)));
+            let shooting_fits = is_pure_pose(metric)
+                || constant
+                || matches!(options.integrator, Integrator::Rk4 { .. })
+                || matches!(options.initial_guess, InitialGuess::Given(_));
+            if shooting_fits {
+                BoundaryValueMethod::Shooting
+            } else {
+                BoundaryValueMethod::Collocation
+            }
+        }
+        m => m,
+    }
+}
+
+/// The [`Geodesic`] of a collocation solution.
+fn collocated(c: CollocationSolution, goal: JointVector) -> Geodesic {
+    let degree = c.grid.degree();
+    let initial_velocity = c.v[0];
+    Geodesic {
+        path: GeodesicPath::polynomial(c.grid, c.q, c.v),
+        initial_velocity,
+        goal,
+        report: SolveReport {
+            iterations: c.iterations,
+            residual: 0.0,
+            guess: GuessUsed::JointLine,
+            guess_failure: None,
+            steps: degree,
+            evaluations: c.evaluations,
+            method: SolvedBy::Collocation {
+                degree,
+                correction: c.correction,
+                tail: c.tail,
+            },
+            collocation_failure: None,
+        },
+    }
+}

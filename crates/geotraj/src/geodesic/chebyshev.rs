@@ -1,0 +1,361 @@
+//! Polynomial interpolation on the Chebyshev-Lobatto points of `s in [0, 1]`: the nodes, the
+//! differentiation matrices, barycentric evaluation, the last Chebyshev coefficients and
+//! Clenshaw-Curtis quadrature. The spectral machinery of [`super::collocation`].
+//!
+//! With `x_j = cos(j pi / N)` and `s_j = (1 - x_j) / 2`, `j = 0..N` (ascending in `s`), a
+//! function sampled at the nodes is represented by its degree-`N` interpolant. For the analytic
+//! functions a geodesic is made of, the interpolant converges geometrically in `N`
+//! (Trefethen, *Spectral Methods in MATLAB*, SIAM 2000, ch. 6; *Approximation Theory and
+//! Approximation Practice*, SIAM 2013, ch. 8).
+
+use crate::linalg::JointVector;
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+/// The highest degree [`ChebyshevGrid::cached`] holds.
+pub const MAX_CACHED_DEGREE: usize = 128;
+
+/// The Chebyshev-Lobatto grid of degree `N` on `[0, 1]` with its operators.
+#[derive(Clone, Debug)]
+pub struct ChebyshevGrid {
+    degree: usize,
+    nodes: Vec<f64>,
+    /// `d/ds` at the nodes, row-major `(N + 1) x (N + 1)`.
+    first: Vec<f64>,
+    /// `d^2/ds^2` at the nodes, row-major `(N + 1) x (N + 1)`.
+    second: Vec<f64>,
+    /// The inverse of the interior block `second[1..N, 1..N]`, row-major `(N - 1) x (N - 1)`:
+    /// the discrete Green's operator of `u'' = f` with `u(0) = u(1) = 0`.
+    interior_inverse: Vec<f64>,
+    /// Clenshaw-Curtis weights on `[0, 1]`.
+    weights: Vec<f64>,
+    /// `w_j cos(j k pi / N)` for `k = N - 1` and `k = N`, `w_0 = w_N = 1/2`, else 1: the rows
+    /// of the discrete cosine transform that give the last two coefficients.
+    tail_rows: [Vec<f64>; 2],
+}
+
+impl ChebyshevGrid {
+    /// The grid of degree `degree` (`N + 1 = degree + 1` nodes); `None` for a degree below 2
+    /// (no interior node) or when the interior block cannot be inverted.
+    pub fn new(degree: usize) -> Option<ChebyshevGrid> {
+        if degree < 2 {
+            return None;
+        }
+        let n = degree;
+        let m = n + 1;
+        let angle = |j: usize| PI * j as f64 / n as f64;
+        // s_j = (1 - cos(j pi / N)) / 2 = sin^2(j pi / 2N), accurate near both ends.
+        let nodes: Vec<f64> = (0..m)
+            .map(|j| {
+                let h = (0.5 * angle(j)).sin();
+                h * h
+            })
+            .collect();
+        // Trefethen's cheb (Spectral Methods in MATLAB, p. 53): for x,
+        // D_ij = (c_i / c_j) (-1)^(i+j) / (x_i - x_j), c_0 = c_N = 2, c_i = 1 otherwise,
+        // with x_i - x_j = 2 sin((i + j) pi / 2N) sin((j - i) pi / 2N) for accuracy, and the
+        // diagonal by the negative sum (exact derivative of constants). d/ds = -2 d/dx.
+        let c = |i: usize| if i == 0 || i == n { 2.0 } else { 1.0 };
+        let mut first = vec![0.0; m * m];
+        for i in 0..m {
+            let mut sum = 0.0;
+            for j in 0..m {
+                if i != j {
+                    let dx = 2.0 * (0.5 * angle(i + j)).sin() * (0.5 * (angle(j) - angle(i))).sin();
+                    let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+                    let d = -2.0 * sign * c(i) / (c(j) * dx);
+                    first[i * m + j] = d;
+                    sum += d;
+                }
+            }
+            first[i * m + i] = -sum;
+        }
+        let mut second = vec![0.0; m * m];
+        for i in 0..m {
+            for k in 0..m {
+                let dik = first[i * m + k];
+                for j in 0..m {
+                    second[i * m + j] += dik * first[k * m + j];
+                }
+            }
+        }
+        let interior: Vec<f64> = (1..n)
+            .flat_map(|i| (1..n).map(move |j| (i, j)))
+            .map(|(i, j)| second[i * m + j])
+            .collect();
+        let interior_inverse = invert(&interior, n - 1)?;
+        let row = |k: usize| -> Vec<f64> {
+            (0..m)
+                .map(|j| {
+                    let w = if j == 0 || j == n { 0.5 } else { 1.0 };
+                    // cos(j k pi / N) with the angle reduced exactly to [0, 2N).
+                    w * (PI * ((j * k) % (2 * n)) as f64 / n as f64).cos()
+                })
+                .collect()
+        };
+        Some(ChebyshevGrid {
+            tail_rows: [row(n - 1), row(n)],
+            degree,
+            nodes,
+            first,
+            second,
+            interior_inverse,
+            weights: clenshaw_curtis(n),
+        })
+    }
+
+    /// The grid of `degree`, built once per process and shared (the grids are pure functions
+    /// of the degree; building one costs `O(N^3)`). `None` as for [`ChebyshevGrid::new`] or
+    /// above [`MAX_CACHED_DEGREE`].
+    pub fn cached(degree: usize) -> Option<&'static ChebyshevGrid> {
+        static GRIDS: [OnceLock<Option<ChebyshevGrid>>; MAX_CACHED_DEGREE + 1] =
+            [const { OnceLock::new() }; MAX_CACHED_DEGREE + 1];
+        GRIDS
+            .get(degree)?
+            .get_or_init(|| ChebyshevGrid::new(degree))
+            .as_ref()
+    }
+
+    /// The degree `N`.
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The nodes `s_0 = 0 < s_1 < ... < s_N = 1`.
+    pub fn nodes(&self) -> &[f64] {
+        &self.nodes
+    }
+
+    /// Clenshaw-Curtis quadrature weights on `[0, 1]` at the nodes (exact for degree `N`).
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The first derivative at every node of the interpolant through `values`.
+    pub fn differentiate(&self, values: &[JointVector], out: &mut [JointVector]) {
+        apply(&self.first, values, out);
+    }
+
+    /// The second derivative at every node of the interpolant through `values`.
+    pub fn second_derivative(&self, values: &[JointVector], out: &mut [JointVector]) {
+        apply(&self.second, values, out);
+    }
+
+    /// The correction `u` at the interior nodes with `u'' = f` at the interior nodes and
+    /// `u(0) = u(1) = 0`; `f` and `out` hold the `N - 1` interior values.
+    pub fn solve_interior(&self, f: &[JointVector], out: &mut [JointVector]) {
+        apply(&self.interior_inverse, f, out);
+    }
+
+    /// The interpolant through `values` (one per node) at `s`, by the barycentric formula of
+    /// the second kind with weights `(-1)^j delta_j`, `delta_0 = delta_N = 1/2`
+    /// (Berrut and Trefethen, SIAM Review 46, 2004, eq. 5.2; stable for any `s`).
+    pub fn interpolate(&self, values: &[JointVector], s: f64) -> JointVector {
+        let n = values[0].len();
+        let mut num = JointVector::zeros(n);
+        let mut den = 0.0;
+        for (j, (&sj, v)) in self.nodes.iter().zip(values).enumerate() {
+            let d = s - sj;
+            if d == 0.0 {
+                return *v;
+            }
+            let mut w = if j % 2 == 0 { 1.0 } else { -1.0 };
+            if j == 0 || j == self.degree {
+                w *= 0.5;
+            }
+            let t = w / d;
+            den += t;
+            num = num.add_scaled(t, v);
+        }
+        num.scaled(1.0 / den)
+    }
+
+    /// `max_i (|a_{N-1,i}| + |a_{N,i}|)`: the size of the last two Chebyshev coefficients of
+    /// the interpolant through `values`, over the components. For a resolved function it
+    /// bounds the interpolation error (the coefficients decay geometrically).
+    pub fn tail(&self, values: &[JointVector]) -> f64 {
+        let n = self.degree as f64;
+        let mut last = [JointVector::zeros(values[0].len()); 2];
+        for (row, out) in self.tail_rows.iter().zip(&mut last) {
+            for (w, v) in row.iter().zip(values) {
+                out.accumulate(*w, v);
+            }
+        }
+        // a_{N-1} = (2 / N) sum'' ..., a_N = (1 / N) sum'' ...
+        (0..values[0].len())
+            .map(|i| (2.0 * last[0][i]).abs() / n + last[1][i].abs() / n)
+            .fold(0.0, f64::max)
+    }
+}
+
+/// `out_i = sum_j a_ij values_j` with `a` row-major `out.len() x values.len()`.
+fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
+    let cols = values.len();
+    for (row, o) in a.chunks_exact(cols).zip(out.iter_mut()) {
+        let mut acc = JointVector::zeros(values[0].len());
+        for (aij, v) in row.iter().zip(values) {
+            acc.accumulate(*aij, v);
+        }
+        *o = acc;
+    }
+}
+
+/// Clenshaw-Curtis weights for the Lobatto points, scaled to `[0, 1]` (Trefethen,
+/// *Spectral Methods in MATLAB*, clencurt, p. 128).
+fn clenshaw_curtis(n: usize) -> Vec<f64> {
+    let m = n + 1;
+    let mut w = vec![0.0; m];
+    let theta = |j: usize| PI * j as f64 / n as f64;
+    let inner = 1..n;
+    let mut v = vec![1.0; n.saturating_sub(1)];
+    if n % 2 == 0 {
+        let end = 1.0 / (n * n - 1) as f64;
+        w[0] = end;
+        w[n] = end;
+        for k in 1..n / 2 {
+            for (j, vj) in inner.clone().zip(v.iter_mut()) {
+                *vj -= 2.0 * (2.0 * k as f64 * theta(j)).cos() / (4 * k * k - 1) as f64;
+            }
+        }
+        for (j, vj) in inner.clone().zip(v.iter_mut()) {
+            *vj -= (n as f64 * theta(j)).cos() / (n * n - 1) as f64;
+        }
+    } else {
+        let end = 1.0 / (n * n) as f64;
+        w[0] = end;
+        w[n] = end;
+        for k in 1..=(n - 1) / 2 {
+            for (j, vj) in inner.clone().zip(v.iter_mut()) {
+                *vj -= 2.0 * (2.0 * k as f64 * theta(j)).cos() / (4 * k * k - 1) as f64;
+            }
+        }
+    }
+    for (j, vj) in inner.zip(&v) {
+        w[j] = 2.0 * vj / n as f64;
+    }
+    // From [-1, 1] to [0, 1].
+    w.iter().map(|x| 0.5 * x).collect()
+}
+
+/// The inverse of the `m x m` row-major matrix `a` by Gauss-Jordan elimination with partial
+/// pivoting; `None` when a pivot vanishes.
+fn invert(a: &[f64], m: usize) -> Option<Vec<f64>> {
+    let w = 2 * m;
+    let mut aug = vec![0.0; m * w];
+    for i in 0..m {
+        aug[i * w..i * w + m].copy_from_slice(&a[i * m..(i + 1) * m]);
+        aug[i * w + m + i] = 1.0;
+    }
+    for c in 0..m {
+        let p = (c..m).max_by(|&i, &j| aug[i * w + c].abs().total_cmp(&aug[j * w + c].abs()))?;
+        if aug[p * w + c] == 0.0 || !aug[p * w + c].is_finite() {
+            return None;
+        }
+        if p != c {
+            for k in 0..w {
+                aug.swap(c * w + k, p * w + k);
+            }
+        }
+        let pivot = aug[c * w + c];
+        for k in 0..w {
+            aug[c * w + k] /= pivot;
+        }
+        for r in 0..m {
+            let f = aug[r * w + c];
+            if r != c && f != 0.0 {
+                for k in 0..w {
+                    aug[r * w + k] -= f * aug[c * w + k];
+                }
+            }
+        }
+    }
+    Some(
+        (0..m)
+            .flat_map(|i| aug[i * w + m..(i + 1) * w].to_vec())
+            .collect(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sampled(grid: &ChebyshevGrid, f: impl Fn(f64) -> f64) -> Vec<JointVector> {
+        grid.nodes()
+            .iter()
+            .map(|&s| JointVector::from_fn(1, |_| f(s)))
+            .collect()
+    }
+
+    #[test]
+    fn derivatives_of_an_analytic_function_converge_spectrally() {
+        // f = exp(sin(3 s)): f' and f'' in closed form.
+        let f = |s: f64| (3.0 * s).sin().exp();
+        let df = |s: f64| 3.0 * (3.0 * s).cos() * f(s);
+        let ddf = |s: f64| {
+            let c = (3.0 * s).cos();
+            9.0 * (c * c - (3.0 * s).sin()) * f(s)
+        };
+        let grid = ChebyshevGrid::new(32).unwrap();
+        let values = sampled(&grid, f);
+        let mut d1 = values.clone();
+        let mut d2 = values.clone();
+        grid.differentiate(&values, &mut d1);
+        grid.second_derivative(&values, &mut d2);
+        for (k, &s) in grid.nodes().iter().enumerate() {
+            assert!((d1[k][0] - df(s)).abs() < 1e-10, "f' at {s}");
+            assert!((d2[k][0] - ddf(s)).abs() < 1e-8, "f'' at {s}");
+        }
+        for s in [0.013, 0.37, 0.5, 0.91] {
+            assert!((grid.interpolate(&values, s)[0] - f(s)).abs() < 1e-13);
+        }
+        assert!(grid.tail(&values) < 1e-12);
+        let coarse = ChebyshevGrid::new(8).unwrap();
+        assert!(coarse.tail(&sampled(&coarse, f)) > 1e-6);
+    }
+
+    #[test]
+    fn interior_solve_inverts_the_second_derivative_with_zero_ends() {
+        // u = sin(pi s) s^2 vanishes at both ends; u'' in closed form.
+        let u = |s: f64| (PI * s).sin() * s * s;
+        let upp = |s: f64| (2.0 - PI * PI * s * s) * (PI * s).sin() + 4.0 * PI * s * (PI * s).cos();
+        let grid = ChebyshevGrid::new(24).unwrap();
+        let interior = &grid.nodes()[1..grid.degree()];
+        let f: Vec<JointVector> = interior
+            .iter()
+            .map(|&s| JointVector::from_fn(1, |_| upp(s)))
+            .collect();
+        let mut out = f.clone();
+        grid.solve_interior(&f, &mut out);
+        for (k, &s) in interior.iter().enumerate() {
+            assert!((out[k][0] - u(s)).abs() < 1e-12, "u at {s}");
+        }
+    }
+
+    #[test]
+    fn clenshaw_curtis_integrates_polynomials_and_smooth_functions() {
+        for n in [2, 3, 8, 9, 20] {
+            let grid = ChebyshevGrid::new(n).unwrap();
+            let w = grid.weights();
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-14, "N = {n}");
+            let cubic: f64 = w.iter().zip(grid.nodes()).map(|(w, s)| w * s * s * s).sum();
+            if n >= 3 {
+                assert!((cubic - 0.25).abs() < 1e-14, "N = {n}");
+            }
+        }
+        let grid = ChebyshevGrid::new(20).unwrap();
+        let exp: f64 = grid
+            .weights()
+            .iter()
+            .zip(grid.nodes())
+            .map(|(w, s)| w * s.exp())
+            .sum();
+        assert!((exp - (1f64.exp() - 1.0)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn degree_below_two_is_refused() {
+        assert!(ChebyshevGrid::new(1).is_none());
+        assert!(ChebyshevGrid::new(0).is_none());
+    }
+}
