@@ -32,6 +32,67 @@ pub struct ChebyshevGrid {
     /// `w_j cos(j k pi / N)` for `k = N - 1` and `k = N`, `w_0 = w_N = 1/2`, else 1: the rows
     /// of the discrete cosine transform that give the last two coefficients.
     tail_rows: [Vec<f64>; 2],
+    /// The first-derivative operator of the interior problem in real Schur form.
+    drift: Option<DriftOperator>,
+}
+
+/// The interior problem `X (D^2)^T - A X D^T = G` (one column of `X` per interior node, `A`
+/// a matrix acting on the joints) reduced to `X - A X S^T = G E^T` with `E = (D^2)_int^{-1}`
+/// and `S = E D_int`, and `S^T` in real Schur form `U T U^T` (`U` orthogonal, `T` upper
+/// quasi-triangular): with `Y = X U` it reads `Y - A Y T = G E^T U`, solved column by column
+/// (a Bartels-Stewart sweep; Golub and Van Loan, *Matrix Computations*, 4th ed., §7.6.3).
+#[derive(Clone, Debug)]
+pub struct DriftOperator {
+    /// `U^T E`, row-major: the columns of `G E^T U` are `apply(ut_e, G)`.
+    pub(crate) ut_e: Vec<f64>,
+    /// `U`, row-major: `X = Y U^T` is `apply(u, Y)`.
+    pub(crate) u: Vec<f64>,
+    /// `T`, row-major.
+    pub(crate) t: Vec<f64>,
+    /// The diagonal blocks of `T`: first index and size (1, or 2 for a complex pair).
+    pub(crate) blocks: Vec<(usize, usize)>,
+}
+
+impl DriftOperator {
+    /// From the row-major interior blocks `e = (D^2)_int^{-1}` and `d = D_int` (`m x m`);
+    /// `None` when the Schur iteration does not converge.
+    fn new(e: &[f64], d: &[f64], m: usize) -> Option<DriftOperator> {
+        use nalgebra::DMatrix;
+        let e = DMatrix::from_row_slice(m, m, e);
+        let d = DMatrix::from_row_slice(m, m, d);
+        let st = (&e * &d).transpose();
+        let scale = st.amax();
+        let (u, t) = nalgebra::linalg::Schur::try_new(st, 1e-15 * scale, 10_000)?.unpack();
+        let row_major = |a: &DMatrix<f64>| -> Vec<f64> {
+            (0..m)
+                .flat_map(|i| (0..m).map(move |j| a[(i, j)]))
+                .collect()
+        };
+        let mut blocks = Vec::new();
+        let mut k = 0;
+        while k < m {
+            let size = if k + 1 < m && t[(k + 1, k)].abs() > 1e-14 * scale {
+                2
+            } else {
+                1
+            };
+            blocks.push((k, size));
+            k += size;
+        }
+        // The sub-diagonal outside the 2 x 2 blocks is zero.
+        let mut t = t;
+        for &(k, size) in &blocks {
+            if size == 1 && k + 1 < m {
+                t[(k + 1, k)] = 0.0;
+            }
+        }
+        Some(DriftOperator {
+            ut_e: row_major(&(u.transpose() * &e)),
+            u: row_major(&u),
+            t: row_major(&t),
+            blocks,
+        })
+    }
 }
 
 impl ChebyshevGrid {
@@ -93,7 +154,13 @@ impl ChebyshevGrid {
                 })
                 .collect()
         };
+        let interior_first: Vec<f64> = (1..n)
+            .flat_map(|i| (1..n).map(move |j| (i, j)))
+            .map(|(i, j)| first[i * m + j])
+            .collect();
+        let drift = DriftOperator::new(&interior_inverse, &interior_first, n - 1);
         Some(ChebyshevGrid {
+            drift,
             tail_rows: [row(n - 1), row(n)],
             degree,
             nodes,
@@ -114,6 +181,11 @@ impl ChebyshevGrid {
             .get(degree)?
             .get_or_init(|| ChebyshevGrid::new(degree))
             .as_ref()
+    }
+
+    /// The interior problem's first-derivative operator in Schur form, if it was computed.
+    pub fn drift(&self) -> Option<&DriftOperator> {
+        self.drift.as_ref()
     }
 
     /// The degree `N`.
@@ -170,6 +242,28 @@ impl ChebyshevGrid {
         num.scaled(1.0 / den)
     }
 
+    /// The barycentric weights `w_j(s)` with `p(s) = sum_j w_j(s) p_j` for the interpolant
+    /// through node values `p_j` (the formula of [`ChebyshevGrid::interpolate`]); `out` holds
+    /// one weight per node.
+    pub fn interpolation_weights(&self, s: f64, out: &mut [f64]) {
+        let mut den = 0.0;
+        for (j, (&sj, o)) in self.nodes.iter().zip(out.iter_mut()).enumerate() {
+            let d = s - sj;
+            if d == 0.0 {
+                out.iter_mut().for_each(|x| *x = 0.0);
+                out[j] = 1.0;
+                return;
+            }
+            let mut w = if j % 2 == 0 { 1.0 } else { -1.0 };
+            if j == 0 || j == self.degree {
+                w *= 0.5;
+            }
+            *o = w / d;
+            den += *o;
+        }
+        out.iter_mut().for_each(|x| *x /= den);
+    }
+
     /// `max_i (|a_{N-1,i}| + |a_{N,i}|)`: the size of the last two Chebyshev coefficients of
     /// the interpolant through `values`, over the components. For a resolved function it
     /// bounds the interpolation error (the coefficients decay geometrically).
@@ -189,7 +283,7 @@ impl ChebyshevGrid {
 }
 
 /// `out_i = sum_j a_ij values_j` with `a` row-major `out.len() x values.len()`.
-fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
+pub(crate) fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
     let cols = values.len();
     for (row, o) in a.chunks_exact(cols).zip(out.iter_mut()) {
         let mut acc = JointVector::zeros(values[0].len());

@@ -7,22 +7,32 @@
 //! integration and shooting needs several integrations per Newton step. The endpoints are
 //! exact by construction.
 //!
-//! The iteration (a preconditioned Picard iteration, accelerated): with `Q` the node values,
-//! `V = D Q`, `A = D^2 Q`, the residual at each interior node is `r_i = G a_i + b(q_i, v_i)`;
-//! the correction of the acceleration `da_i = -G_i^{-1} r_i` (with `G_i` factored once per
-//! degree) is integrated twice with zero ends (`dQ = (D^2)_int^{-1} da`). Unaccelerated this is
-//! Picard's iteration `Q'' = f(Q, Q')` and contracts by about `|Gamma(v, .)| / pi` per step;
-//! Anderson mixing (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) shortens it. It starts at a
-//! low degree and moves to the degree the Chebyshev coefficients say resolves the geodesic.
-//! It does not converge on every problem (long moves in strongly curved metrics, near
-//! singularities): it then fails fast with [`Error::NoConvergence`], and
-//! [`super::solve_geodesic`] falls back to shooting.
+//! The iteration (a preconditioned residual iteration, Anderson-accelerated): with `Q` the node
+//! values, `V = D Q`, `A = D^2 Q`, the residual at each interior node is
+//! `r_i = G(q_i) a_i + b(q_i, v_i)` ([`geodesic_residual`]: for the kinetic metric one
+//! Newton-Euler pass). The acceleration correction `da_i = -G_i^{-1} r_i` is turned into a
+//! path correction with zero ends by the equation linearized in the velocity and frozen at the
+//! middle of the path, `dq'' - A dq' = da` ([`super::frozen_linearization`]). Without `A` this
+//! is Picard's iteration `Q'' = f(Q, Q')`, which contracts by about `|Gamma(v, .)| / pi` per
+//! step (0.2 to 0.3 on the Panda's kinetic move); with it, 0.05 to 0.08. Anderson mixing
+//! (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a little more off. `G` and `A` are
+//! evaluated again when the path has moved [`REFRESH_DISTANCE`] since; on a finer grid `G` is
+//! interpolated from the coarser one (it only preconditions).
+//!
+//! It starts at degree [`START_DEGREE`] on the joint-space line, iterates until the correction
+//! falls below the grid's own discretization error, then moves to the degree the decay of the
+//! Chebyshev coefficients asks for, and stops when both the correction and the last
+//! coefficients are below the tolerance. It does not converge on every problem (long moves in
+//! strongly curved metrics, such as the pose metric in millimetres; near singularities): it then
+//! fails fast with [`Error::NoConvergence`], and [`super::solve_geodesic`] falls back to
+//! shooting.
 
 use super::chebyshev::ChebyshevGrid;
+use super::frozen_linearization::{velocity_coupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::solve_factored;
 use crate::linalg::{JointMatrix, JointVector};
-use crate::metric::{factored_metric_tensor, geodesic_residual, Metric};
+use crate::metric::{geodesic_residual, metric_tensor, Metric, MetricFactor, MetricSingularity};
 use crate::robot::Robot;
 
 /// Options of the collocation solve.
@@ -58,7 +68,7 @@ const DIVERGENCE_RATIO: f64 = 0.9;
 /// Iterations at the start degree before divergence is judged.
 const GRACE_ITERATIONS: usize = 4;
 /// Columns of Anderson's history.
-const ANDERSON_DEPTH: usize = 4;
+const ANDERSON_DEPTH: usize = 2;
 
 /// A converged collocation solution.
 #[derive(Clone, Debug)]
@@ -168,55 +178,168 @@ fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
     Some(solve_factored(&l, &rhs).to_vec())
 }
 
-/// The problem at one degree: grid, node values and the factored metric at the nodes.
+/// The Cholesky factor of `g`, with [`MetricFactor::new`]'s singularity test.
+fn cholesky_factor(g: &JointMatrix, threshold: f64) -> Result<JointMatrix, MetricSingularity> {
+    let mut l = *g;
+    MetricFactor::new(&mut l, threshold)?;
+    Ok(l)
+}
+
+/// `G` at every node of a grid (ends included), for interpolation onto the next grid.
+struct MetricSamples {
+    grid: &'static ChebyshevGrid,
+    g: Vec<JointMatrix>,
+}
+
+/// The problem at one degree: grid, node values, the metric at the nodes (exact, or
+/// interpolated from the previous degree: it only preconditions) and the frozen linearization.
 struct Stage<'a> {
     robot: &'a Robot,
     metric: &'a Metric,
+    threshold: f64,
     grid: &'static ChebyshevGrid,
     q: Vec<JointVector>,
+    /// `G` at every node.
+    g: Vec<JointMatrix>,
     /// Cholesky factors of `G` at the interior nodes.
     factors: Vec<JointMatrix>,
+    /// The frozen velocity coupling `A`, and its solver on this grid.
+    coupling: Option<JointMatrix>,
+    frozen: Option<FrozenSolver>,
     v: Vec<JointVector>,
     a: Vec<JointVector>,
     da: Vec<JointVector>,
     dq: Vec<JointVector>,
+    /// Distance moved (sum of corrections) since `G` and the coefficients were evaluated.
+    moved: f64,
     evaluations: usize,
 }
 
+/// When the path has moved this far (rad or m) since `G` and the frozen coefficients were
+/// evaluated, they are evaluated again (measured on the Panda: the first step from the joint
+/// line moves 0.14 rad, the later ones less than 0.01).
+const REFRESH_DISTANCE: f64 = 1e-2;
+
 impl<'a> Stage<'a> {
+    /// The stage on `grid` from node values `q`; `G` interpolated from `previous` when given
+    /// (evaluated exactly otherwise), and the frozen coefficients carried over when given
+    /// (evaluated at the middle node otherwise).
     fn new(
         robot: &'a Robot,
         metric: &'a Metric,
+        threshold: f64,
         grid: &'static ChebyshevGrid,
         q: Vec<JointVector>,
-        threshold: f64,
+        previous: Option<&MetricSamples>,
+        coupling: Option<JointMatrix>,
     ) -> Result<Stage<'a>, Error> {
         let n = grid.degree();
-        let factors = (1..n)
-            .map(|i| {
-                factored_metric_tensor(robot, metric, &q[i], threshold).map_err(|e| {
-                    Error::SingularMetric {
-                        s: grid.nodes()[i],
-                        q: q[i].to_vec(),
-                        reciprocal_condition: e.reciprocal_condition,
-                        threshold,
-                    }
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
         let zero = JointVector::zeros(robot.dof());
-        Ok(Stage {
+        let mut stage = Stage {
             robot,
             metric,
-            factors,
+            threshold,
+            grid,
+            q,
+            g: Vec::new(),
+            factors: Vec::new(),
+            coupling,
+            frozen: None,
             v: vec![zero; n + 1],
             a: vec![zero; n + 1],
             da: vec![zero; n - 1],
             dq: vec![zero; n - 1],
-            grid,
-            q,
+            moved: 0.0,
             evaluations: 0,
-        })
+        };
+        let interpolated = previous.and_then(|p| stage.interpolate_metric(p));
+        match interpolated {
+            Some(()) => {}
+            None => stage.evaluate_metric()?,
+        }
+        match stage.coupling {
+            Some(_) => stage.build_frozen(),
+            None => stage.evaluate_coupling(),
+        }
+        Ok(stage)
+    }
+
+    /// `G` at every node, exactly, and its factors at the interior nodes.
+    fn evaluate_metric(&mut self) -> Result<(), Error> {
+        let (robot, metric) = (self.robot, self.metric);
+        self.g = self
+            .q
+            .iter()
+            .map(|q| metric_tensor(robot, metric, q))
+            .collect();
+        self.evaluations += self.q.len();
+        let n = self.grid.degree();
+        self.factors = (1..n)
+            .map(|i| {
+                cholesky_factor(&self.g[i], self.threshold).map_err(|e| Error::SingularMetric {
+                    s: self.grid.nodes()[i],
+                    q: self.q[i].to_vec(),
+                    reciprocal_condition: e.reciprocal_condition,
+                    threshold: self.threshold,
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(())
+    }
+
+    /// `G` at every node interpolated from `previous`; `None` when an interpolated `G` is not
+    /// positive definite.
+    fn interpolate_metric(&mut self, previous: &MetricSamples) -> Option<()> {
+        let mut weights = vec![0.0; previous.g.len()];
+        let dim = self.robot.dof();
+        self.g = self
+            .grid
+            .nodes()
+            .iter()
+            .map(|&s| {
+                previous.grid.interpolation_weights(s, &mut weights);
+                let mut g = JointMatrix::zeros(dim);
+                for (w, gj) in weights.iter().zip(&previous.g) {
+                    g.accumulate(*w, gj);
+                }
+                g
+            })
+            .collect();
+        let n = self.grid.degree();
+        self.factors = (1..n)
+            .map(|i| cholesky_factor(&self.g[i], self.threshold).ok())
+            .collect::<Option<Vec<_>>>()?;
+        Some(())
+    }
+
+    /// `A` at the middle node, and the solver.
+    fn evaluate_coupling(&mut self) {
+        let n = self.grid.degree();
+        self.grid.differentiate(&self.q, &mut self.v);
+        let mid = n / 2;
+        self.coupling = Some(velocity_coupling(
+            self.robot,
+            self.metric,
+            &self.factors[mid - 1],
+            &self.q[mid],
+            &self.v[mid],
+        ));
+        self.evaluations += self.robot.dof() + 2;
+        self.build_frozen();
+    }
+
+    fn build_frozen(&mut self) {
+        self.frozen = match (self.grid.drift(), self.coupling) {
+            (Some(op), Some(a)) => FrozenSolver::new(op, a),
+            _ => None,
+        };
+    }
+
+    fn samples(&self) -> MetricSamples {
+        MetricSamples {
+            grid: self.grid,
+            g: self.g.clone(),
+        }
     }
 
     fn interior_len(&self) -> usize {
@@ -241,9 +364,15 @@ impl<'a> Stage<'a> {
     }
 
     /// The correction `dQ` at the interior nodes for the current `Q` (flattened), and
-    /// `|dQ|_inf`.
-    fn correction(&mut self) -> (Vec<f64>, f64) {
+    /// `|dQ|_inf`. Re-evaluates `G` and the frozen coefficients first when the path has moved
+    /// [`REFRESH_DISTANCE`] since they were evaluated.
+    fn correction(&mut self) -> Result<(Vec<f64>, f64), Error> {
         let n = self.grid.degree();
+        if self.moved > REFRESH_DISTANCE {
+            self.moved = 0.0;
+            self.evaluate_metric()?;
+            self.evaluate_coupling();
+        }
         self.grid.differentiate(&self.q, &mut self.v);
         self.grid.second_derivative(&self.q, &mut self.a);
         for i in 1..n {
@@ -251,14 +380,21 @@ impl<'a> Stage<'a> {
             self.da[i - 1] = solve_factored(&self.factors[i - 1], &r).scaled(-1.0);
         }
         self.evaluations += n - 1;
-        self.grid.solve_interior(&self.da, &mut self.dq);
+        match &self.frozen {
+            Some(f) => f.solve(&self.da, &mut self.dq),
+            None => self.grid.solve_interior(&self.da, &mut self.dq),
+        }
         let flat: Vec<f64> = self.dq.iter().flat_map(|d| d.iter().copied()).collect();
         let size = flat.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        (flat, size)
+        self.moved += size;
+        Ok((flat, size))
     }
 
-    /// Iterates until the correction is below `target`. `grace` iterations may pass before a
-    /// slowly shrinking correction counts as divergence.
+    /// Iterates until the correction is below `target` (or, with `until_resolved`, below a
+    /// tenth of the grid's own discretization error, the tail). A correction whose square
+    /// over the previous one (the error left after applying it, for linear convergence) is
+    /// below `target` also ends it. `grace` iterations may pass before a slowly shrinking
+    /// correction counts as divergence.
     fn iterate(
         &mut self,
         target: f64,
@@ -274,7 +410,7 @@ impl<'a> Stage<'a> {
         debug_assert_eq!(x.len(), self.interior_len());
         for k in 0..options.max_iterations {
             self.set_flat(&x);
-            let (f, size) = self.correction();
+            let (f, size) = self.correction()?;
             let speed = self.v.iter().fold(0.0_f64, |m, v| m.max(v.max_abs()));
             let fail = |detail: String| Error::NoConvergence {
                 iterations: done + k + 1,
@@ -288,14 +424,17 @@ impl<'a> Stage<'a> {
                     self.grid.degree()
                 )));
             }
-            if size <= target || (until_resolved && size <= 0.1 * self.grid.tail(&self.q)) {
+            let ratio = size / previous;
+            let resolved = until_resolved && size <= 0.1 * self.grid.tail(&self.q);
+            let predicted = previous.is_finite() && ratio < 0.5 && ratio * size <= target;
+            if size <= target || resolved || predicted {
                 // Take the last correction too: it is the cheapest accuracy there is.
                 let y: Vec<f64> = x.iter().zip(&f).map(|(a, b)| a + b).collect();
                 self.set_flat(&y);
                 self.grid.differentiate(&self.q, &mut self.v);
                 return Ok(Level {
                     iterations: k + 1,
-                    correction: size,
+                    correction: if predicted { ratio * size } else { size },
                 });
             }
             if k >= grace && size > DIVERGENCE_RATIO * previous {
@@ -390,7 +529,15 @@ pub fn solve_by_collocation(
         .iter()
         .map(|&s| JointVector::from_fn(q0.len(), |i| q0[i] + s * (q1[i] - q0[i])))
         .collect();
-    let mut stage = Stage::new(robot, metric, grid, q, options.singular_threshold)?;
+    let mut stage = Stage::new(
+        robot,
+        metric,
+        options.singular_threshold,
+        grid,
+        q,
+        None,
+        None,
+    )?;
     let mut iterations = 0;
     let mut evaluations = 0;
     // At the start degree, iterate until the correction is below the discretization error
@@ -450,7 +597,17 @@ pub fn solve_by_collocation(
         // Keep the ends exact.
         q[0] = *q0;
         q[degree] = *q1;
-        stage = Stage::new(robot, metric, grid, q, options.singular_threshold)?;
+        let samples = stage.samples();
+        evaluations += std::mem::take(&mut stage.evaluations);
+        stage = Stage::new(
+            robot,
+            metric,
+            options.singular_threshold,
+            grid,
+            q,
+            Some(&samples),
+            stage.coupling,
+        )?;
         grace = 1;
     }
 }

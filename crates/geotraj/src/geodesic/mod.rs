@@ -9,6 +9,7 @@ mod boundary_value;
 mod chebyshev;
 mod collocation;
 mod dopri5;
+mod frozen_linearization;
 mod initial_guess;
 mod integrator;
 mod length;

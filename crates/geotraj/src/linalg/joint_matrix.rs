@@ -99,6 +99,18 @@ impl JointMatrix {
         x.dot(&self.mul_vector(y))
     }
 
+    /// `self += k * other` over the whole inline storage (entries outside the `n x n` block
+    /// are zero in every matrix): a fixed trip count that vectorizes.
+    #[inline]
+    pub fn accumulate(&mut self, k: f64, other: &JointMatrix) {
+        debug_assert_eq!(self.n, other.n);
+        for (a, b) in self.data.iter_mut().zip(&other.data) {
+            for (x, y) in a.iter_mut().zip(b) {
+                *x += k * y;
+            }
+        }
+    }
+
     /// `self + k * other`.
     pub fn add_scaled(&self, k: f64, other: &JointMatrix) -> JointMatrix {
         JointMatrix::from_fn(self.n, |i, j| self.get(i, j) + k * other.get(i, j))
