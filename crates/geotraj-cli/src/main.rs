@@ -180,6 +180,11 @@ enum Command {
         /// Largest accepted endpoint error (rad).
         #[arg(long, default_value_t = 1e-10)]
         tolerance: f64,
+        /// Boundary-value method: auto (collocation for metrics with a kinetic term, falling
+        /// back to shooting; shooting otherwise), shooting, or collocation (Chebyshev, exact
+        /// endpoints, accurate to the integration tolerance).
+        #[arg(long, default_value = "auto")]
+        method: String,
         /// Metric: pose, joint, pose+joint, or weighted sums such as pose+0.01*joint
         /// [default: pose for robots with up to 6 joints, pose+joint for more, where the pose
         /// metric alone is singular; see docs/redundancy.md].
@@ -398,6 +403,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             rk4_steps,
             integration_tolerance,
             tolerance,
+            method,
             metric,
             lambda,
             length_scale,
@@ -443,6 +449,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 },
                 integrator: integrator_named(&integrator, rk4_steps, integration_tolerance)?,
                 tolerance,
+                method: planning::method_named(&method)?,
             };
             let choice = commands::plan::PoseChoice {
                 all_branches,

@@ -2,7 +2,8 @@
 
 use crate::error::CliError;
 use geotraj::geodesic::{
-    solve_geodesic, BoundaryValueOptions, Dopri5Options, Geodesic, Guards, Integrator,
+    solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, CollocationOptions, Dopri5Options,
+    Geodesic, Guards, Integrator,
 };
 use geotraj::metric::Metric;
 use geotraj::time_law::TimeLaw;
@@ -26,6 +27,41 @@ pub struct PlanRequest<'a> {
     pub integrator: Integrator,
     /// Endpoint tolerance.
     pub tolerance: f64,
+    /// Shooting, collocation or the library's choice.
+    pub method: BoundaryValueMethod,
+}
+
+/// The boundary-value options of a request: the integrator's tolerance is also the
+/// collocation's.
+pub fn boundary_value_options(
+    integrator: Integrator,
+    tolerance: f64,
+    method: BoundaryValueMethod,
+) -> BoundaryValueOptions {
+    let mut collocation = CollocationOptions::default();
+    if let Integrator::Dopri5(o) = integrator {
+        collocation.tolerance = o.rtol.min(o.atol);
+    }
+    BoundaryValueOptions {
+        integrator,
+        tolerance,
+        method,
+        collocation,
+        ..Default::default()
+    }
+}
+
+/// The method named on the command line.
+pub fn method_named(name: &str) -> Result<BoundaryValueMethod, CliError> {
+    match name {
+        "auto" => Ok(BoundaryValueMethod::Auto),
+        "shooting" => Ok(BoundaryValueMethod::Shooting),
+        "collocation" => Ok(BoundaryValueMethod::Collocation),
+        other => Err(CliError::argument(
+            "--method",
+            format!("unknown method '{other}' (auto, shooting or collocation)"),
+        )),
+    }
 }
 
 /// A planned trajectory with its timings.
@@ -86,11 +122,7 @@ pub fn plan(req: &PlanRequest) -> Result<Planned, CliError> {
     let q0 = req.robot.check_configuration("start", req.start)?;
     let q1 = req.robot.check_configuration("goal", req.goal)?;
     req.sampling.validate()?;
-    let options = BoundaryValueOptions {
-        integrator: req.integrator,
-        tolerance: req.tolerance,
-        ..Default::default()
-    };
+    let options = boundary_value_options(req.integrator, req.tolerance, req.method);
     let t0 = Instant::now();
     let geodesic = solve_geodesic(req.robot, req.metric, &q0, &q1, &options)
         .map_err(|e| with_time_and_flags(e, &req.sampling))?;

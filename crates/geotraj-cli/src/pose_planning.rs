@@ -2,9 +2,9 @@
 //! geodesic, and the table of branches.
 
 use crate::error::CliError;
-use crate::planning::Planned;
+use crate::planning::{boundary_value_options, Planned};
 use crate::summary::describe_metric;
-use geotraj::geodesic::{BoundaryValueOptions, Guards, Integrator};
+use geotraj::geodesic::{BoundaryValueMethod, Guards, Integrator};
 use geotraj::goal::{solve_to_pose, BranchOutcome, GoalOptions, MetricUsed, PoseGoalPlan};
 use geotraj::metric::Metric;
 use geotraj::trajectory::{sample_trajectory, SamplingOptions};
@@ -27,6 +27,8 @@ pub struct PoseGoalRequest<'a> {
     pub integrator: Integrator,
     /// Endpoint tolerance.
     pub tolerance: f64,
+    /// Shooting, collocation or the library's choice.
+    pub method: BoundaryValueMethod,
     /// Weight of the joint term of the regularized metric.
     pub lambda: f64,
     /// Solve every branch.
@@ -39,11 +41,7 @@ pub struct PoseGoalRequest<'a> {
 pub fn select_branch(req: &PoseGoalRequest) -> Result<PoseGoalPlan, CliError> {
     req.robot.check_configuration("start", req.start)?;
     let options = GoalOptions {
-        boundary_value: BoundaryValueOptions {
-            integrator: req.integrator,
-            tolerance: req.tolerance,
-            ..Default::default()
-        },
+        boundary_value: boundary_value_options(req.integrator, req.tolerance, req.method),
         regularization: Some(req.lambda),
         all_branches: req.all_branches,
         allow_singular_goal: req.allow_singular_goal,

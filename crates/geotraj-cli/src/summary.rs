@@ -1,6 +1,6 @@
 //! The plain-text summary of a planned trajectory.
 
-use geotraj::geodesic::{joint_line_length, path_length, Geodesic, GuessUsed};
+use geotraj::geodesic::{joint_line_length, path_length, Geodesic, GuessUsed, SolvedBy};
 use geotraj::metric::{Metric, MetricTerm};
 use geotraj::trajectory::{cartesian_deviation, peak_joint_values, Trajectory};
 use geotraj::Robot;
@@ -124,12 +124,36 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         "peak joint jerk     {:.6} rad/s^3 ({} at t = {:.3} s)",
         peaks.jerk.0, names[peaks.jerk.1], peaks.jerk.2
     );
-    let _ = writeln!(s, "newton iterations   {} ({guess})", rep.iterations);
-    let _ = writeln!(
-        s,
-        "integration         {} steps, {} right-hand-side evaluations",
-        rep.steps, rep.evaluations
-    );
+    match rep.method {
+        SolvedBy::Shooting => {
+            let _ = writeln!(s, "newton iterations   {} ({guess})", rep.iterations);
+            let _ = writeln!(
+                s,
+                "integration         {} steps, {} right-hand-side evaluations",
+                rep.steps, rep.evaluations
+            );
+        }
+        SolvedBy::Collocation {
+            degree,
+            correction,
+            tail,
+        } => {
+            let _ = writeln!(
+                s,
+                "collocation         degree {degree}, {} iterations from the joint line, {} \
+                 residual evaluations",
+                rep.iterations, rep.evaluations
+            );
+            let _ = writeln!(
+                s,
+                "collocation error   {correction:.1e} last correction, {tail:.1e} last \
+                 Chebyshev coefficients (rad; endpoints exact)"
+            );
+        }
+    }
+    if let Some(e) = &rep.collocation_failure {
+        let _ = writeln!(s, "collocation failed  {e}; solved by shooting");
+    }
     let _ = writeln!(
         s,
         "solve time          {:.1} us (boundary-value problem)",

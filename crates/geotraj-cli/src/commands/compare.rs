@@ -11,6 +11,7 @@ use crate::summary::describe_metric;
 use geotraj::baselines::{
     cartesian_line, joint_linear, joint_quintic, sampled_path_length, CartesianLineOptions,
 };
+use geotraj::geodesic::BoundaryValueMethod;
 use geotraj::geodesic::Integrator;
 use geotraj::kinematics::forward_kinematics;
 use geotraj::linalg::JointVector;
@@ -94,6 +95,7 @@ pub fn compare(req: &CompareRequest) -> Result<Comparison, CliError> {
                 sampling,
                 integrator: req.integrator,
                 tolerance: req.tolerance,
+                method: BoundaryValueMethod::Auto,
             })?;
             let time = planned.solve_time + planned.sample_time;
             (
@@ -112,6 +114,7 @@ pub fn compare(req: &CompareRequest) -> Result<Comparison, CliError> {
                     pose,
                     integrator: req.integrator,
                     tolerance: req.tolerance,
+                    method: BoundaryValueMethod::Auto,
                     lambda: req.lambda,
                     all_branches: false,
                     allow_singular_goal: false,

@@ -6,6 +6,7 @@ use crate::figures::write_paper_figures;
 use crate::output::trajectory_csv;
 use crate::planning::{describe_integrator, plan, PlanRequest};
 use crate::summary::{plan_summary, PlanFacts};
+use geotraj::geodesic::BoundaryValueMethod;
 use geotraj::geodesic::Integrator;
 use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::{Metric, PoseMetric};
@@ -73,6 +74,7 @@ pub fn run(out_dir: &Path) -> Result<String, CliError> {
         sampling: SamplingOptions::uniform(DURATION, 1000.0),
         integrator,
         tolerance: 1e-10,
+        method: BoundaryValueMethod::Auto,
     };
     let planned = plan(&req)?;
     let mut report = table2(&robot);

@@ -87,6 +87,7 @@ pub fn run_endpoints(
             pose,
             integrator: req.integrator,
             tolerance: req.tolerance,
+            method: req.method,
             lambda: choice.lambda,
             all_branches: choice.all_branches,
             allow_singular_goal: choice.allow_singular_goal,

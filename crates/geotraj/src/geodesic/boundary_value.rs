@@ -5,7 +5,7 @@ use super::collocation::{solve_by_collocation, CollocationOptions, CollocationSo
 use super::integrator::Integrator;
 use super::path::GeodesicPath;
 use super::shooting::shoot_with_newton;
-use super::singular_stop::{check_metric_rank, is_pure_pose, locate_singularity};
+use super::singular_stop::{check_metric_rank, locate_singularity};
 use super::system::Guards;
 use crate::error::Error;
 use crate::linalg::JointVector;
@@ -45,10 +45,13 @@ pub struct BoundaryValueOptions {
 /// How the boundary-value problem is solved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BoundaryValueMethod {
-    /// Collocation for sums of terms and the kinetic metric (no exact closed-form start
-    /// exists for them), falling back to shooting when it fails; shooting for pose-only
-    /// metrics (the closed-form start follows the geodesic), joint-only metrics (the joint
-    /// line is the geodesic), RK4 (the paper's method) and a given initial velocity.
+    /// Collocation for metrics with a kinetic term (no closed-form start exists for them:
+    /// shooting needs about six Newton iterations), falling back to shooting when it fails.
+    /// Shooting otherwise: with a pose term the closed-form start (the straight tool line)
+    /// leaves it 0 to 3 iterations, and collocation from the joint line often does not
+    /// converge in the pose metric's strong curvature (millimetre units); the joint metric's
+    /// geodesic is the joint line itself. Shooting also for RK4 (the paper's method) and a
+    /// given initial velocity.
     Auto,
     /// Single shooting with damped Newton steps ([`super::shooting`]).
     Shooting,
@@ -207,12 +210,11 @@ pub fn solve_geodesic(
 fn choose_method(metric: &Metric, options: &BoundaryValueOptions) -> BoundaryValueMethod {
     match options.method {
         BoundaryValueMethod::Auto => {
-            let constant = metric
+            let kinetic = metric
                 .terms()
                 .iter()
-                .all(|t| matches!(t.term, MetricTerm::Joint(_)));
-            let shooting_fits = is_pure_pose(metric)
-                || constant
+                .any(|t| matches!(t.term, MetricTerm::Kinetic));
+            let shooting_fits = !kinetic
                 || matches!(options.integrator, Integrator::Rk4 { .. })
                 || matches!(options.initial_guess, InitialGuess::Given(_));
             if shooting_fits {
