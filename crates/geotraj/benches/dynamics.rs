@@ -1,14 +1,11 @@
 //! `cargo bench --bench dynamics`: M(q), C(q, qd) qd and the kinetic-energy boundary-value
-//! solve on the Panda of `shared/robots/panda.urdf`, beside the pose metric's.
+//! solve (collocation, the default, and shooting) on the Panda of `shared/robots/panda.urdf`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::dynamics::{coriolis_vector, mass_matrix};
-use geotraj::geodesic::{
-    solve_by_collocation, solve_geodesic, BoundaryValueOptions, CollocationOptions,
-};
+use geotraj::geodesic::{solve_geodesic, BoundaryValueMethod, BoundaryValueOptions};
 use geotraj::metric::{geodesic_acceleration, Metric, DEFAULT_SINGULAR_THRESHOLD};
 use geotraj::robot::urdf::robot_from_urdf;
-use geotraj::JointVector;
 use std::hint::black_box;
 
 fn panda() -> geotraj::Robot {
@@ -45,25 +42,16 @@ fn bench_dynamics(c: &mut Criterion) {
     });
     let q1 = [0.5, -0.2, 0.3, -1.8, 0.2, 1.8, 0.8];
     let options = BoundaryValueOptions::default();
-    let (a, z) = (
-        JointVector::from_slice(&q).unwrap(),
-        JointVector::from_slice(&q1).unwrap(),
-    );
-    c.bench_function("panda kinetic collocation", |b| {
-        b.iter(|| {
-            solve_by_collocation(
-                &robot,
-                &kinetic,
-                black_box(&a),
-                &z,
-                &CollocationOptions::default(),
-                1e3,
-            )
-            .unwrap()
-        })
-    });
     c.bench_function("panda kinetic boundary-value solve", |b| {
         b.iter(|| solve_geodesic(&robot, &kinetic, black_box(&q), &q1, &options).unwrap())
+    });
+    // The same solve by shooting (DOPRI5 and Newton), the method before collocation.
+    let shooting = BoundaryValueOptions {
+        method: BoundaryValueMethod::Shooting,
+        ..Default::default()
+    };
+    c.bench_function("panda kinetic boundary-value solve, shooting", |b| {
+        b.iter(|| solve_geodesic(&robot, &kinetic, black_box(&q), &q1, &shooting).unwrap())
     });
 }
 

@@ -1,7 +1,7 @@
 //! Cholesky factorization `A = L L^T` of a symmetric positive definite joint-space matrix.
 
 use super::joint_matrix::JointMatrix;
-use super::joint_vector::JointVector;
+use super::joint_vector::{JointVector, MAX_JOINTS};
 
 /// The lower-triangular factor `L` of `A = L L^T`.
 #[derive(Clone, Copy, Debug)]
@@ -87,9 +87,15 @@ pub fn factor_in_place(a: &mut JointMatrix) -> Result<(), NotPositiveDefinite> {
     Ok(())
 }
 
-/// Solves `L L^T x = b` for a factor `L` from [`factor_in_place`].
+/// Solves `L L^T x = b` for a factor `L` from [`factor_in_place`]. The `n` reciprocals of the
+/// diagonal are taken first, independently of each other, so that the two substitutions (each a
+/// chain of dependent steps) multiply instead of divide.
 pub fn solve_factored(l: &JointMatrix, b: &JointVector) -> JointVector {
     let n = l.dim();
+    let mut inv = [0.0; MAX_JOINTS];
+    for (i, r) in inv.iter_mut().enumerate().take(n) {
+        *r = 1.0 / l.get(i, i);
+    }
     let mut x = *b;
     // L y = b, row by row.
     for i in 0..n {
@@ -100,12 +106,12 @@ pub fn solve_factored(l: &JointMatrix, b: &JointVector) -> JointVector {
                 .zip(&x[..i])
                 .map(|(a, y)| a * y)
                 .sum::<f64>();
-        x[i] = s / row[i];
+        x[i] = s * inv[i];
     }
     // L^T x = y, by rows of L too: once x_i is known, remove its share from x_0..x_{i-1}.
     for i in (0..n).rev() {
         let row = l.row(i);
-        x[i] /= row[i];
+        x[i] *= inv[i];
         let xi = x[i];
         for (xk, a) in x[..i].iter_mut().zip(&row[..i]) {
             *xk -= a * xi;

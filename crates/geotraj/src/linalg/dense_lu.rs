@@ -7,6 +7,8 @@ pub struct DenseLu {
     n: usize,
     lu: Vec<f64>,
     perm: Vec<usize>,
+    /// `1 / U_ii`: the solve multiplies (a division costs ten multiplications).
+    inv_diag: Vec<f64>,
 }
 
 impl DenseLu {
@@ -31,17 +33,25 @@ impl DenseLu {
                     a.swap(k * n + j, best * n + j);
                 }
             }
-            for i in (k + 1)..n {
-                let f = a[i * n + k] / pivot;
-                a[i * n + k] = f;
+            let (top, below) = a.split_at_mut((k + 1) * n);
+            let pivot_row = &top[k * n + k + 1..(k + 1) * n];
+            for row in below.chunks_exact_mut(n) {
+                let f = row[k] / pivot;
+                row[k] = f;
                 if f != 0.0 {
-                    for j in (k + 1)..n {
-                        a[i * n + j] -= f * a[k * n + j];
+                    for (x, p) in row[k + 1..].iter_mut().zip(pivot_row) {
+                        *x -= f * p;
                     }
                 }
             }
         }
-        Some(DenseLu { n, lu: a, perm })
+        let inv_diag = (0..n).map(|i| 1.0 / a[i * n + i]).collect();
+        Some(DenseLu {
+            n,
+            lu: a,
+            perm,
+            inv_diag,
+        })
     }
 
     /// Solves `A x = b` in place.
@@ -60,7 +70,7 @@ impl DenseLu {
         for i in (0..n).rev() {
             let row = &self.lu[i * n + i + 1..(i + 1) * n];
             let s: f64 = row.iter().zip(&x[i + 1..]).map(|(u, y)| u * y).sum();
-            x[i] = (x[i] - s) / self.lu[i * n + i];
+            x[i] = (x[i] - s) * self.inv_diag[i];
         }
         b[..n].copy_from_slice(x);
     }
