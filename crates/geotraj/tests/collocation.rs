@@ -25,6 +25,18 @@ fn with_method(method: BoundaryValueMethod) -> BoundaryValueOptions {
     }
 }
 
+/// The geodesic by `method`; a failure panics with `what`.
+fn solve_by(
+    robot: &Robot,
+    metric: &Metric,
+    (q0, q1): (&[f64], &[f64]),
+    method: BoundaryValueMethod,
+    what: &str,
+) -> Geodesic {
+    solve_geodesic(robot, metric, q0, q1, &with_method(method))
+        .unwrap_or_else(|e| panic!("{what} ({method:?}): {e}"))
+}
+
 /// A random configuration inside the limits (15% margin) and a goal up to `reach` (> 0) rad
 /// away.
 fn random_move(robot: &Robot, rng: &mut StdRng, reach: f64) -> (Vec<f64>, Vec<f64>) {
@@ -82,23 +94,16 @@ fn kinetic_collocation_matches_shooting_on_every_shared_arm() {
         for k in 0..3 {
             let (q0, q1) = random_move(&robot, &mut rng, 0.5);
             let what = format!("{} move {k}", robot.name());
-            let c = solve_geodesic(
+            let ends = (&q0[..], &q1[..]);
+            let c = solve_by(
                 &robot,
                 &metric,
-                &q0,
-                &q1,
-                &with_method(BoundaryValueMethod::Collocation),
-            )
-            .unwrap_or_else(|e| panic!("{what}: {e}"));
+                ends,
+                BoundaryValueMethod::Collocation,
+                &what,
+            );
             assert_collocated(&c, &what);
-            let s = solve_geodesic(
-                &robot,
-                &metric,
-                &q0,
-                &q1,
-                &with_method(BoundaryValueMethod::Shooting),
-            )
-            .unwrap_or_else(|e| panic!("{what} (shooting): {e}"));
+            let s = solve_by(&robot, &metric, ends, BoundaryValueMethod::Shooting, &what);
             let (dq, dv) = path_difference(&c, &s);
             assert!(dq < 1e-10 && dv < 1e-9, "{what}: |dq| {dq:e}, |dv| {dv:e}");
             // The endpoints are exact by construction.
@@ -124,14 +129,13 @@ fn summed_metrics_collocate_to_the_shooting_geodesic() {
         let c = solve_geodesic(&robot, &metric, &q0, &q1, &BoundaryValueOptions::default())
             .unwrap_or_else(|e| panic!("{what}: {e}"));
         assert_collocated(&c, &what);
-        let s = solve_geodesic(
+        let s = solve_by(
             &robot,
             &metric,
-            &q0,
-            &q1,
-            &with_method(BoundaryValueMethod::Shooting),
-        )
-        .unwrap();
+            (&q0, &q1),
+            BoundaryValueMethod::Shooting,
+            &what,
+        );
         let (dq, dv) = path_difference(&c, &s);
         assert!(dq < 1e-10 && dv < 1e-9, "{what}: |dq| {dq:e}, |dv| {dv:e}");
     }
@@ -143,14 +147,14 @@ fn the_joint_metric_collocates_to_the_joint_line() {
     let metric = Metric::joint(robot.dof());
     let q0 = [0.3, -1.2, 1.0, -0.5, 0.8, 0.1];
     let q1 = [-0.4, -0.9, 1.6, 0.2, 0.3, -0.7];
-    let g = solve_geodesic(
+    let ends = (&q0[..], &q1[..]);
+    let g = solve_by(
         &robot,
         &metric,
-        &q0,
-        &q1,
-        &with_method(BoundaryValueMethod::Collocation),
-    )
-    .unwrap();
+        ends,
+        BoundaryValueMethod::Collocation,
+        "joint",
+    );
     assert_collocated(&g, "joint metric");
     // The joint line has zero residual: one correction (of zero) ends it.
     assert!(g.report.iterations <= 2, "{:?}", g.report);
