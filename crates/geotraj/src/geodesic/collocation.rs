@@ -219,6 +219,8 @@ struct Stage<'a> {
 /// evaluated, they are evaluated again (measured on the Panda: the first step from the joint
 /// line moves 0.14 rad, the later ones less than 0.01).
 const REFRESH_DISTANCE: f64 = 1e-2;
+/// The degree of the grid on which `G` is evaluated exactly (interpolated on finer grids).
+const METRIC_DEGREE: usize = 4;
 
 impl<'a> Stage<'a> {
     /// The stage on `grid` from node values `q`; `G` interpolated from `previous` when given
@@ -264,8 +266,28 @@ impl<'a> Stage<'a> {
         Ok(stage)
     }
 
-    /// `G` at every node, exactly, and its factors at the interior nodes.
+    /// `G` at every node, and its factors at the interior nodes: evaluated exactly at the
+    /// nodes of the degree-[`METRIC_DEGREE`] grid (a subset of this one's when the degrees
+    /// divide) and interpolated in between, or exactly everywhere when that fails or the grid
+    /// is no finer. `G(q(s))` is as smooth as the path, and only preconditions.
     fn evaluate_metric(&mut self) -> Result<(), Error> {
+        if self.grid.degree() > METRIC_DEGREE {
+            if let Some(coarse) = ChebyshevGrid::cached(METRIC_DEGREE) {
+                let (robot, metric) = (self.robot, self.metric);
+                let samples = MetricSamples {
+                    grid: coarse,
+                    g: coarse
+                        .nodes()
+                        .iter()
+                        .map(|&s| metric_tensor(robot, metric, &self.grid.interpolate(&self.q, s)))
+                        .collect(),
+                };
+                self.evaluations += coarse.nodes().len();
+                if self.interpolate_metric(&samples).is_some() {
+                    return Ok(());
+                }
+            }
+        }
         let (robot, metric) = (self.robot, self.metric);
         self.g = self
             .q
@@ -368,10 +390,11 @@ impl<'a> Stage<'a> {
     /// [`REFRESH_DISTANCE`] since they were evaluated.
     fn correction(&mut self) -> Result<(Vec<f64>, f64), Error> {
         let n = self.grid.degree();
+        // Only G: the coupling evaluated on the joint line preconditions as well (measured:
+        // the same 11 iterations on the Panda's move, 9 evaluations fewer).
         if self.moved > REFRESH_DISTANCE {
             self.moved = 0.0;
             self.evaluate_metric()?;
-            self.evaluate_coupling();
         }
         self.grid.differentiate(&self.q, &mut self.v);
         self.grid.second_derivative(&self.q, &mut self.a);
