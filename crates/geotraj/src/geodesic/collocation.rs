@@ -68,7 +68,7 @@ const DIVERGENCE_RATIO: f64 = 0.9;
 /// Iterations at the start degree before divergence is judged.
 const GRACE_ITERATIONS: usize = 4;
 /// Columns of Anderson's history.
-const ANDERSON_DEPTH: usize = 2;
+const ANDERSON_DEPTH: usize = 3;
 
 /// A converged collocation solution.
 #[derive(Clone, Debug)]
