@@ -69,8 +69,9 @@ pub fn chain_frames(robot: &Robot, q: &[f64]) -> ChainFrames {
         base: *robot.base(),
     };
     let mut parent = *robot.base();
-    for (i, joint) in robot.joints().iter().enumerate() {
-        let joint_frame = parent * joint.origin;
+    for (i, (joint, placement)) in robot.joints().iter().zip(robot.placements()).enumerate() {
+        // `parent * joint.origin`, skipping the origin's zero rotation entries.
+        let joint_frame = placement.after(&parent);
         let axis = joint.axis.into_inner();
         frames.joint_origin[i] = joint_frame.translation.vector;
         frames.revolute[i] = joint.kind == JointKind::Revolute;
@@ -100,7 +101,7 @@ pub fn chain_frames(robot: &Robot, q: &[f64]) -> ChainFrames {
         };
         frames.link[i] = parent;
     }
-    frames.tool = parent * robot.tool();
+    frames.tool = robot.tool_placement().after(&parent);
     frames
 }
 

@@ -9,10 +9,12 @@ pub mod description;
 pub mod dh;
 mod inertial;
 mod joint;
+mod placement;
 pub mod urdf;
 
 pub use inertial::{Inertial, Link};
 pub use joint::{Joint, JointKind, JointLimits};
+pub(crate) use placement::Placement;
 
 use crate::error::{Error, RobotError};
 use crate::linalg::{JointVector, MAX_JOINTS};
@@ -40,6 +42,10 @@ pub struct RobotSpec {
 #[derive(Clone, Debug)]
 pub struct Robot {
     spec: RobotSpec,
+    /// What the per-configuration algorithms need of the spec, computed once (see
+    /// [`Robot::placements`]).
+    placements: Vec<Placement>,
+    tool_placement: Placement,
 }
 
 impl Robot {
@@ -127,7 +133,17 @@ impl Robot {
                 check_inertial(&link.name, inertial)?;
             }
         }
-        Ok(Robot { spec })
+        let placements = spec
+            .joints
+            .iter()
+            .map(|j| Placement::new(&j.origin))
+            .collect();
+        let tool_placement = Placement::new(&spec.tool);
+        Ok(Robot {
+            spec,
+            placements,
+            tool_placement,
+        })
     }
 
     /// Short name.
@@ -163,6 +179,16 @@ impl Robot {
     /// Pose of the tool frame in the last link's frame.
     pub fn tool(&self) -> &IsometryMatrix3<f64> {
         &self.spec.tool
+    }
+
+    /// The joint origins in the form forward kinematics composes fastest, base to tip.
+    pub(crate) fn placements(&self) -> &[Placement] {
+        &self.placements
+    }
+
+    /// The tool frame in the form forward kinematics composes fastest.
+    pub(crate) fn tool_placement(&self) -> &Placement {
+        &self.tool_placement
     }
 
     /// Joint names, base to tip.

@@ -1,0 +1,121 @@
+//! A fixed rigid transform (a joint's origin, the tool frame) stored for fast composition
+//! `parent * placement`, the step of forward kinematics that every dynamics algorithm repeats
+//! per joint.
+
+use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
+
+/// The rotation of a [`Placement`], by its exact sparsity. Robot descriptions mostly place
+/// joints without rotation or with a rotation about one coordinate axis (a URDF `rpy` with one
+/// non-zero angle, a DH row's `RotX(alpha)`), for which `R_parent * R` needs 0 or 12
+/// multiplications instead of 27. Only entries that are exactly 0 or 1 are skipped, so the
+/// product equals the dense one (up to the sign of zeros).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum PlacementRotation {
+    /// The identity.
+    Identity,
+    /// A rotation that leaves coordinate axis `k` fixed: column and row `k` are `e_k`, and the
+    /// other two axes `(k + 1, k + 2) mod 3` mix by the 2 x 2 block
+    /// `[[r11, r12], [r21, r22]]` (row major).
+    Planar { k: usize, block: [f64; 4] },
+    /// Any other rotation.
+    General(Matrix3<f64>),
+}
+
+/// A rigid transform `[R | t]` in the form that makes `parent * self` cheap.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Placement {
+    rotation: PlacementRotation,
+    translation: Vector3<f64>,
+}
+
+impl Placement {
+    /// The placement of `t`.
+    pub(crate) fn new(t: &IsometryMatrix3<f64>) -> Placement {
+        let r = t.rotation.matrix();
+        let rotation = if *r == Matrix3::identity() {
+            PlacementRotation::Identity
+        } else if let Some(k) = (0..3).find(|&k| {
+            (0..3).all(|j| {
+                let e = if j == k { 1.0 } else { 0.0 };
+                r[(k, j)] == e && r[(j, k)] == e
+            })
+        }) {
+            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+            PlacementRotation::Planar {
+                k,
+                block: [r[(a, a)], r[(a, b)], r[(b, a)], r[(b, b)]],
+            }
+        } else {
+            PlacementRotation::General(*r)
+        };
+        Placement {
+            rotation,
+            translation: t.translation.vector,
+        }
+    }
+
+    /// `parent * self`.
+    #[inline(always)]
+    pub(crate) fn after(&self, parent: &IsometryMatrix3<f64>) -> IsometryMatrix3<f64> {
+        let p = parent.rotation.matrix();
+        let rotation = match self.rotation {
+            PlacementRotation::Identity => *p,
+            PlacementRotation::Planar { k: 0, block } => planar::<1, 2>(p, &block),
+            PlacementRotation::Planar { k: 1, block } => planar::<2, 0>(p, &block),
+            PlacementRotation::Planar { block, .. } => planar::<0, 1>(p, &block),
+            PlacementRotation::General(m) => p * m,
+        };
+        let t = &self.translation;
+        let translation =
+            parent.translation.vector + p.column(0) * t.x + p.column(1) * t.y + p.column(2) * t.z;
+        IsometryMatrix3::from_parts(
+            Translation3::from(translation),
+            Rotation3::from_matrix_unchecked(rotation),
+        )
+    }
+}
+
+/// `p R` for `R` that fixes the third coordinate axis and mixes axes `A` and `B` by `block`.
+#[inline]
+fn planar<const A: usize, const B: usize>(p: &Matrix3<f64>, block: &[f64; 4]) -> Matrix3<f64> {
+    let (pa, pb) = (p.column(A), p.column(B));
+    let mut r = *p;
+    r.set_column(A, &(pa * block[0] + pb * block[2]));
+    r.set_column(B, &(pa * block[1] + pb * block[3]));
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn composition_matches_the_dense_product() {
+        let parent = IsometryMatrix3::from_parts(
+            Translation3::new(0.3, -1.2, 0.7),
+            Rotation3::from_euler_angles(0.4, -1.1, 2.3),
+        );
+        let t = Translation3::new(0.1, 0.0, -0.25);
+        let rotations = [
+            Rotation3::identity(),
+            Rotation3::from_axis_angle(&Vector3::x_axis(), -std::f64::consts::FRAC_PI_2),
+            Rotation3::from_axis_angle(&Vector3::y_axis(), 0.8),
+            Rotation3::from_axis_angle(&Vector3::z_axis(), -2.9),
+            Rotation3::from_euler_angles(0.2, 0.3, -0.5),
+        ];
+        let kinds = ["Identity", "Planar", "Planar", "Planar", "General"];
+        for (r, kind) in rotations.iter().zip(kinds) {
+            let origin = IsometryMatrix3::from_parts(t, *r);
+            let placement = Placement::new(&origin);
+            assert!(format!("{:?}", placement.rotation).starts_with(kind));
+            let (got, expected) = (placement.after(&parent), parent * origin);
+            assert!(
+                (got.rotation.matrix() - expected.rotation.matrix())
+                    .abs()
+                    .max()
+                    < 1e-15
+            );
+            assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
+        }
+    }
+}
