@@ -40,9 +40,15 @@ impl SpatialChain {
     /// `robot.dof()` values and with [`Error::MissingInertial`] when a moving link has no mass
     /// properties (the base link's are never used: it does not move).
     pub fn new(robot: &Robot, q: &[f64]) -> Result<SpatialChain, Error> {
-        check_joint_count(robot, "q", q)?;
-        require_inertials(robot)?;
-        Ok(SpatialChain::from_frames(robot, &chain_frames(robot, q)))
+        check_configuration(robot, q)?;
+        Ok(SpatialChain::at(robot, q))
+    }
+
+    /// As [`SpatialChain::new`] without its checks, for the callers that made them (returning
+    /// the chain itself rather than a `Result` saves copying it).
+    #[inline]
+    pub(crate) fn at(robot: &Robot, q: &[f64]) -> SpatialChain {
+        SpatialChain::from_frames(robot, &chain_frames(robot, q))
     }
 
     /// As [`SpatialChain::new`], from frames already computed at `q`; the robot must have been
@@ -99,6 +105,13 @@ pub fn require_inertials(robot: &Robot) -> Result<(), Error> {
         .map(|(i, link)| (i + 1, link.name.clone()))
         .unzip();
     Err(Error::MissingInertial { links, names })
+}
+
+/// The checks of [`SpatialChain::new`]: `q` has `robot.dof()` values and every moving link has
+/// mass properties.
+pub(crate) fn check_configuration(robot: &Robot, q: &[f64]) -> Result<(), Error> {
+    check_joint_count(robot, "q", q)?;
+    require_inertials(robot)
 }
 
 /// [`Error::JointCount`] unless `values` has `robot.dof()` entries.

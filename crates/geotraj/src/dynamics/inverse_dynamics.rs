@@ -3,7 +3,7 @@
 //! velocity-product (Coriolis and centrifugal) vector `C(q, qd) qd` and the gravity torques
 //! `g(q)`.
 
-use super::chain::{check_joint_count, SpatialChain};
+use super::chain::{check_configuration, check_joint_count, SpatialChain};
 use super::mass_matrix::composite_rigid_body;
 use super::spatial::{Force, Motion};
 use crate::error::Error;
@@ -26,7 +26,8 @@ pub fn inverse_dynamics(
 ) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
     check_joint_count(robot, "qdd", qdd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     Ok(recursive_newton_euler(&chain, qd, qdd, gravity))
 }
 
@@ -38,7 +39,8 @@ pub fn inverse_dynamics(
 /// Errors as [`inverse_dynamics`].
 pub fn coriolis_vector(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     Ok(recursive_newton_euler(
         &chain,
         qd,
@@ -57,7 +59,8 @@ pub fn mass_matrix_and_coriolis(
     qd: &[f64],
 ) -> Result<(JointMatrix, JointVector), Error> {
     check_joint_count(robot, "qd", qd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     let c = recursive_newton_euler(
         &chain,
         qd,
@@ -77,7 +80,8 @@ pub fn gravity_torques(
     q: &[f64],
     gravity: Vector3<f64>,
 ) -> Result<JointVector, Error> {
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     let zero = [0.0; MAX_JOINTS];
     let n = chain.dof();
     Ok(recursive_newton_euler(

@@ -2,7 +2,7 @@
 //! recursive Newton-Euler algorithm (Featherstone 2008, Table 5.1) one derivative further:
 //! link jerks in the forward pass and the derivatives of the link forces in the backward pass.
 
-use super::chain::{check_joint_count, SpatialChain};
+use super::chain::{check_configuration, check_joint_count, SpatialChain};
 use super::spatial::{Force, Motion};
 use crate::error::Error;
 use crate::linalg::{JointVector, MAX_JOINTS};
@@ -31,7 +31,8 @@ pub fn inverse_dynamics_derivative(
     check_joint_count(robot, "qd", qd)?;
     check_joint_count(robot, "qdd", qdd)?;
     check_joint_count(robot, "qddd", qddd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     Ok(recursive_newton_euler_derivative(
         &chain, qd, qdd, qddd, gravity,
     ))

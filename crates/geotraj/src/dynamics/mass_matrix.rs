@@ -1,7 +1,7 @@
 //! The joint-space inertia matrix `M(q)` by the composite-rigid-body algorithm (Featherstone
 //! 2008, ch. 6, §6.2 and Table 6.2).
 
-use super::chain::SpatialChain;
+use super::chain::{check_configuration, SpatialChain};
 use super::spatial_inertia::SpatialInertia;
 use crate::error::Error;
 use crate::linalg::JointMatrix;
@@ -13,7 +13,8 @@ use crate::robot::Robot;
 /// Fails with [`Error::JointCount`] when `q` has the wrong length and
 /// [`Error::MissingInertial`] when a moving link has no mass properties.
 pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
-    Ok(composite_rigid_body(&SpatialChain::new(robot, q)?))
+    check_configuration(robot, q)?;
+    Ok(composite_rigid_body(&SpatialChain::at(robot, q)))
 }
 
 /// The composite-rigid-body algorithm on a chain in one fixed frame.
