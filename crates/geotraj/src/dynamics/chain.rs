@@ -3,7 +3,7 @@
 //! fixed Plücker frame.
 
 use super::spatial::Motion;
-use super::spatial_inertia::SpatialInertia;
+use super::spatial_inertia::RigidBody;
 use crate::error::Error;
 use crate::kinematics::{chain_frames, ChainFrames};
 use crate::linalg::MAX_JOINTS;
@@ -31,8 +31,8 @@ pub struct SpatialChain {
     pub reference: Vector3<f64>,
     /// Motion subspace `S_i` of joint `i`.
     pub axis: [Motion; MAX_JOINTS],
-    /// Spatial inertia `I_i` of link `i + 1` (the link joint `i` moves) about `O`.
-    pub inertia: [SpatialInertia; MAX_JOINTS],
+    /// Link `i + 1` (the link joint `i` moves), whose spatial inertia about `O` is `I_i`.
+    pub body: [RigidBody; MAX_JOINTS],
 }
 
 impl SpatialChain {
@@ -60,8 +60,9 @@ impl SpatialChain {
             n,
             reference,
             axis: [Motion::zero(); MAX_JOINTS],
-            inertia: [SpatialInertia::zero(); MAX_JOINTS],
+            body: [RigidBody::zero(); MAX_JOINTS],
         };
+        let bodies = &robot.mass_distributions()[1..];
         for i in 0..n {
             let z = frames.axis[i];
             chain.axis[i] = if frames.revolute[i] {
@@ -75,9 +76,8 @@ impl SpatialChain {
                     linear: z,
                 }
             };
-            if let Some(inertial) = &robot.links()[i + 1].inertial {
-                chain.inertia[i] = SpatialInertia::of_link(inertial, &frames.link[i], &reference);
-            }
+            chain.body[i] =
+                RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
         }
         chain
     }

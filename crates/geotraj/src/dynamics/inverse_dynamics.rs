@@ -98,10 +98,11 @@ pub fn gravity_torques(
 /// Forward pass, base to tip, with `v_0 = 0` and gravity as a fictitious acceleration of the
 /// base, `a_0 = -a_g = [0; -gravity]` (§5.3):
 /// - `v_i = v_{i-1} + S_i qd_i` (eq. 5.7),
-/// - `a_i = a_{i-1} + S_i qdd_i + Sdot_i qd_i` with `Sdot_i = v_i x S_i` (eq. 5.8; `S_i` is
-///   fixed in the parent link, and `S_i x S_i = 0`),
+/// - `a_i = a_{i-1} + S_i qdd_i + Sdot_i qd_i` with `Sdot_i = v_{i-1} x S_i` (eq. 5.8; `S_i`
+///   is fixed in the parent link; `v_i x S_i` is the same since `S_i x S_i = 0`),
 /// - `f_i = I_i a_i + v_i x* I_i v_i`, the net force on link `i` (eq. 5.9, the rigid-body
-///   equation of motion of §2.13).
+///   equation of motion of §2.13), evaluated about the link's centre of mass
+///   ([`RigidBody::net_force`](super::RigidBody::net_force)).
 ///
 /// Backward pass, tip to base: the force transmitted by joint `i` is
 /// `F_i = f_i + F_{i+1}` (eq. 5.10) and `tau_i = S_i^T F_i` (eq. 5.11).
@@ -127,10 +128,10 @@ pub fn recursive_newton_euler(
     let mut f = [Force::zero(); MAX_JOINTS];
     for i in 0..n {
         let s = chain.axis[i];
-        v += s * qd[i];
-        a += s * qdd[i] + v.cross_motion(&s) * qd[i];
-        let inertia = &chain.inertia[i];
-        f[i] = inertia.apply(&a) + v.cross_force(&inertia.apply(&v));
+        let s_qd = s * qd[i];
+        a += s * qdd[i] + v.cross_motion(&s_qd);
+        v += s_qd;
+        f[i] = chain.body[i].net_force(&v, &a);
     }
     let mut tau = JointVector::zeros(n);
     let mut transmitted = Force::zero();

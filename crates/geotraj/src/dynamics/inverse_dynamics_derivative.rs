@@ -86,7 +86,7 @@ pub fn recursive_newton_euler_derivative(
         j += s * qddd[i] + s1 * (2.0 * qdd[i]) + s2 * qd[i];
         a += s * qdd[i] + s1 * qd[i];
         v += s * qd[i];
-        let inertia = &chain.inertia[i];
+        let inertia = &chain.body[i];
         let ag = a - g;
         let h = inertia.apply(&v);
         let i_ag = inertia.apply(&ag);

@@ -30,7 +30,7 @@ pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let mut m = JointMatrix::zeros(n);
     let mut composite = SpatialInertia::zero();
     for i in (0..n).rev() {
-        composite += chain.inertia[i];
+        composite += chain.body[i].spatial_inertia();
         let f = composite.apply(&chain.axis[i]);
         for j in 0..=i {
             let mji = chain.axis[j].dot(&f);

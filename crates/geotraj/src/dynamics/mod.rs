@@ -33,4 +33,4 @@ pub use inverse_dynamics_derivative::{
 };
 pub use mass_matrix::{composite_rigid_body, mass_matrix};
 pub use spatial::{Force, Motion};
-pub use spatial_inertia::SpatialInertia;
+pub use spatial_inertia::{RigidBody, SpatialInertia};

@@ -1,8 +1,10 @@
 //! The spatial inertia of a rigid body (Featherstone 2008, §2.12, eq. 2.63) in the fixed
-//! Plücker frame of [`super::spatial`], stored by its ten parameters.
+//! Plücker frame of [`super::spatial`], stored by its ten parameters: about the reference point
+//! `O` ([`SpatialInertia`], whose parameters add) or about the centre of mass ([`RigidBody`],
+//! with which the recursions apply it most cheaply).
 
 use super::spatial::{Force, Motion};
-use crate::robot::Inertial;
+use crate::robot::{Inertial, MassDistribution};
 use nalgebra::{IsometryMatrix3, Matrix3, Vector3};
 use std::ops::{Add, AddAssign};
 
@@ -85,6 +87,100 @@ impl AddAssign for SpatialInertia {
     }
 }
 
+/// A rigid body at one configuration by the ten parameters of its spatial inertia taken about
+/// its centre of mass: the mass `m`, the centre of mass `c` relative to the reference point `O`
+/// and the rotational inertia `I_c` about `c`, world axes. The spatial inertia about `O` is
+/// [`RigidBody::spatial_inertia`]; applied through `c` instead (Newton and Euler's equations,
+/// §2.13), it costs fewer operations than the 6 x 6 product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigidBody {
+    /// Mass `m` (kg).
+    pub mass: f64,
+    /// Centre of mass `c` relative to `O`, world axes (m).
+    pub center_of_mass: Vector3<f64>,
+    /// Rotational inertia `I_c` about the centre of mass, world axes (kg m^2).
+    pub central: Matrix3<f64>,
+}
+
+impl RigidBody {
+    /// A massless body.
+    pub fn zero() -> RigidBody {
+        RigidBody {
+            mass: 0.0,
+            center_of_mass: Vector3::zeros(),
+            central: Matrix3::zeros(),
+        }
+    }
+
+    /// The body of a link whose frame has world pose `pose = (R, p)`, about the reference point
+    /// `reference`, from the form the robot keeps ([`MassDistribution`]):
+    /// `c = R c_link + p - reference` and
+    /// `I_c = R I_link R^T = l_1 1 + sum_k (R a_k)(R a_k)^T` (symmetric: six entries).
+    #[inline]
+    pub(crate) fn of_mass_distribution(
+        body: &MassDistribution,
+        pose: &IsometryMatrix3<f64>,
+        reference: &Vector3<f64>,
+    ) -> RigidBody {
+        let r = pose.rotation.matrix();
+        let c = r * body.center_of_mass + (pose.translation.vector - reference);
+        let (a, b) = (r * body.axes[0], r * body.axes[1]);
+        let l = body.least_moment;
+        let entry = |j: usize, k: usize| a[j] * a[k] + b[j] * b[k];
+        let (xx, yy, zz) = (entry(0, 0) + l, entry(1, 1) + l, entry(2, 2) + l);
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+        RigidBody {
+            mass: body.mass,
+            center_of_mass: c,
+            central: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+        }
+    }
+
+    /// The spatial inertia about `O` (eq. 2.63): `h = m c` and, by the parallel-axis theorem,
+    /// `I_O = I_c + m (|c|^2 1 - c c^T)`.
+    #[inline]
+    pub fn spatial_inertia(&self) -> SpatialInertia {
+        let c = &self.center_of_mass;
+        let h = c * self.mass;
+        let parallel = Matrix3::from_diagonal_element(h.dot(c)) - h * c.transpose();
+        SpatialInertia {
+            mass: self.mass,
+            first_moment: h,
+            rotational: self.central + parallel,
+        }
+    }
+
+    /// `I v`, the momentum of the body moving with `v = [w; v_O]`: the linear momentum
+    /// `p = m v_c` with the centre of mass's velocity `v_c = v_O + w x c`, and the angular
+    /// momentum about `O`, `I_c w + c x p`.
+    #[inline]
+    pub fn apply(&self, v: &Motion) -> Force {
+        let c = &self.center_of_mass;
+        let force = (v.linear + v.angular.cross(c)) * self.mass;
+        Force {
+            moment: self.central * v.angular + c.cross(&force),
+            force,
+        }
+    }
+
+    /// The net force `f = I a + v x* I v` that gives the body the velocity `v = [w; v_O]` and the
+    /// spatial acceleration `a = [w'; a_O]` (the rigid-body equation of motion, §2.13), by
+    /// Newton's and Euler's equations about the centre of mass: its acceleration is
+    /// `a_c = a_O + w' x c + w x v_c` (`v_c = v_O + w x c`), the resultant `F = m a_c`, and the
+    /// moment about `O` is `I_c w' + w x (I_c w) + c x F`.
+    #[inline]
+    pub fn net_force(&self, v: &Motion, a: &Motion) -> Force {
+        let c = &self.center_of_mass;
+        let (w, w_dot) = (&v.angular, &a.angular);
+        let v_c = v.linear + w.cross(c);
+        let force = (a.linear + w_dot.cross(c) + w.cross(&v_c)) * self.mass;
+        Force {
+            moment: self.central * w_dot + w.cross(&(self.central * w)) + c.cross(&force),
+            force,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,5 +209,63 @@ mod tests {
         let f = i.apply(&v);
         assert!((f.force - p).norm() < 1e-14, "{:?} vs {p:?}", f.force);
         assert!((f.moment - c.cross(&p)).norm() < 1e-14);
+    }
+
+    fn link() -> (Inertial, IsometryMatrix3<f64>, Vector3<f64>) {
+        let inertial = Inertial {
+            mass: 1.7,
+            center_of_mass: Vector3::new(0.02, -0.15, 0.3),
+            inertia: Matrix3::new(0.03, 0.002, -0.004, 0.002, 0.05, 0.001, -0.004, 0.001, 0.02),
+        };
+        let pose = IsometryMatrix3::from_parts(
+            Translation3::new(0.4, -0.2, 1.1),
+            Rotation3::from_euler_angles(0.3, -1.2, 2.0),
+        );
+        (inertial, pose, Vector3::new(0.1, 0.2, -0.3))
+    }
+
+    #[test]
+    fn a_rigid_body_from_the_principal_form_has_the_spatial_inertia_of_its_link() {
+        let (inertial, pose, reference) = link();
+        let body = RigidBody::of_mass_distribution(
+            &MassDistribution::new(Some(&inertial)),
+            &pose,
+            &reference,
+        );
+        let expected = SpatialInertia::of_link(&inertial, &pose, &reference);
+        let got = body.spatial_inertia();
+        assert!((got.mass - expected.mass).abs() < 1e-15);
+        assert!((got.first_moment - expected.first_moment).norm() < 1e-15);
+        let err = (got.rotational - expected.rotational).abs().max();
+        assert!(err < 1e-14 * expected.rotational.abs().max(), "{err:e}");
+        // The principal form reproduces R I_link R^T to rounding, exactly symmetric.
+        let r = pose.rotation.matrix();
+        let central = r * inertial.inertia * r.transpose();
+        let err = (body.central - central).abs().max();
+        assert!(err < 1e-14 * central.abs().max(), "{err:e}");
+        assert_eq!(body.central, body.central.transpose());
+    }
+
+    #[test]
+    fn a_rigid_body_applies_its_spatial_inertia() {
+        let (inertial, pose, reference) = link();
+        let body = RigidBody::of_mass_distribution(
+            &MassDistribution::new(Some(&inertial)),
+            &pose,
+            &reference,
+        );
+        let inertia = body.spatial_inertia();
+        let v = Motion {
+            angular: Vector3::new(0.3, -0.5, 0.2),
+            linear: Vector3::new(1.1, 0.4, -0.7),
+        };
+        let a = Motion {
+            angular: Vector3::new(-0.2, 0.9, 0.1),
+            linear: Vector3::new(0.5, -0.3, 9.8),
+        };
+        let close = |f: Force, g: Force| (f.moment - g.moment).norm() + (f.force - g.force).norm();
+        assert!(close(body.apply(&v), inertia.apply(&v)) < 1e-14);
+        let expected = inertia.apply(&a) + v.cross_force(&inertia.apply(&v));
+        assert!(close(body.net_force(&v, &a), expected) < 1e-13);
     }
 }

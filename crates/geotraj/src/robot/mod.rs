@@ -12,6 +12,7 @@ mod joint;
 mod placement;
 pub mod urdf;
 
+pub(crate) use inertial::MassDistribution;
 pub use inertial::{Inertial, Link};
 pub use joint::{Joint, JointKind, JointLimits};
 pub(crate) use placement::Placement;
@@ -46,6 +47,7 @@ pub struct Robot {
     /// [`Robot::placements`]).
     placements: Vec<Placement>,
     tool_placement: Placement,
+    mass_distributions: Vec<MassDistribution>,
 }
 
 impl Robot {
@@ -139,10 +141,16 @@ impl Robot {
             .map(|j| Placement::new(&j.origin))
             .collect();
         let tool_placement = Placement::new(&spec.tool);
+        let mass_distributions = spec
+            .links
+            .iter()
+            .map(|link| MassDistribution::new(link.inertial.as_ref()))
+            .collect();
         Ok(Robot {
             spec,
             placements,
             tool_placement,
+            mass_distributions,
         })
     }
 
@@ -189,6 +197,11 @@ impl Robot {
     /// The tool frame in the form forward kinematics composes fastest.
     pub(crate) fn tool_placement(&self) -> &Placement {
         &self.tool_placement
+    }
+
+    /// The links' mass properties in the form the dynamics algorithms use, base first.
+    pub(crate) fn mass_distributions(&self) -> &[MassDistribution] {
+        &self.mass_distributions
     }
 
     /// Joint names, base to tip.
