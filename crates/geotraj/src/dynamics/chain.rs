@@ -3,7 +3,7 @@
 //! fixed Plücker frame.
 
 use super::spatial::Motion;
-use super::spatial_inertia::SpatialInertia;
+use super::spatial_inertia::RigidBody;
 use crate::error::Error;
 use crate::kinematics::{chain_frames, ChainFrames};
 use crate::linalg::MAX_JOINTS;
@@ -31,8 +31,8 @@ pub struct SpatialChain {
     pub reference: Vector3<f64>,
     /// Motion subspace `S_i` of joint `i`.
     pub axis: [Motion; MAX_JOINTS],
-    /// Spatial inertia `I_i` of link `i + 1` (the link joint `i` moves) about `O`.
-    pub inertia: [SpatialInertia; MAX_JOINTS],
+    /// Link `i + 1` (the link joint `i` moves), whose spatial inertia about `O` is `I_i`.
+    pub body: [RigidBody; MAX_JOINTS],
 }
 
 impl SpatialChain {
@@ -40,9 +40,15 @@ impl SpatialChain {
     /// `robot.dof()` values and with [`Error::MissingInertial`] when a moving link has no mass
     /// properties (the base link's are never used: it does not move).
     pub fn new(robot: &Robot, q: &[f64]) -> Result<SpatialChain, Error> {
-        check_joint_count(robot, "q", q)?;
-        require_inertials(robot)?;
-        Ok(SpatialChain::from_frames(robot, &chain_frames(robot, q)))
+        check_configuration(robot, q)?;
+        Ok(SpatialChain::at(robot, q))
+    }
+
+    /// As [`SpatialChain::new`] without its checks, for the callers that made them (returning
+    /// the chain itself rather than a `Result` saves copying it).
+    #[inline]
+    pub(crate) fn at(robot: &Robot, q: &[f64]) -> SpatialChain {
+        SpatialChain::from_frames(robot, &chain_frames(robot, q))
     }
 
     /// As [`SpatialChain::new`], from frames already computed at `q`; the robot must have been
@@ -54,8 +60,9 @@ impl SpatialChain {
             n,
             reference,
             axis: [Motion::zero(); MAX_JOINTS],
-            inertia: [SpatialInertia::zero(); MAX_JOINTS],
+            body: [RigidBody::zero(); MAX_JOINTS],
         };
+        let bodies = &robot.mass_distributions()[1..];
         for i in 0..n {
             let z = frames.axis[i];
             chain.axis[i] = if frames.revolute[i] {
@@ -69,9 +76,8 @@ impl SpatialChain {
                     linear: z,
                 }
             };
-            if let Some(inertial) = &robot.links()[i + 1].inertial {
-                chain.inertia[i] = SpatialInertia::of_link(inertial, &frames.link[i], &reference);
-            }
+            chain.body[i] =
+                RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
         }
         chain
     }
@@ -99,6 +105,13 @@ pub fn require_inertials(robot: &Robot) -> Result<(), Error> {
         .map(|(i, link)| (i + 1, link.name.clone()))
         .unzip();
     Err(Error::MissingInertial { links, names })
+}
+
+/// The checks of [`SpatialChain::new`]: `q` has `robot.dof()` values and every moving link has
+/// mass properties.
+pub(crate) fn check_configuration(robot: &Robot, q: &[f64]) -> Result<(), Error> {
+    check_joint_count(robot, "q", q)?;
+    require_inertials(robot)
 }
 
 /// [`Error::JointCount`] unless `values` has `robot.dof()` entries.

@@ -3,7 +3,7 @@
 //! velocity-product (Coriolis and centrifugal) vector `C(q, qd) qd` and the gravity torques
 //! `g(q)`.
 
-use super::chain::{check_joint_count, SpatialChain};
+use super::chain::{check_configuration, check_joint_count, SpatialChain};
 use super::mass_matrix::composite_rigid_body;
 use super::spatial::{Force, Motion};
 use crate::error::Error;
@@ -26,7 +26,8 @@ pub fn inverse_dynamics(
 ) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
     check_joint_count(robot, "qdd", qdd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     Ok(recursive_newton_euler(&chain, qd, qdd, gravity))
 }
 
@@ -38,7 +39,8 @@ pub fn inverse_dynamics(
 /// Errors as [`inverse_dynamics`].
 pub fn coriolis_vector(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     Ok(recursive_newton_euler(
         &chain,
         qd,
@@ -57,7 +59,8 @@ pub fn mass_matrix_and_coriolis(
     qd: &[f64],
 ) -> Result<(JointMatrix, JointVector), Error> {
     check_joint_count(robot, "qd", qd)?;
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     let c = recursive_newton_euler(
         &chain,
         qd,
@@ -77,7 +80,8 @@ pub fn gravity_torques(
     q: &[f64],
     gravity: Vector3<f64>,
 ) -> Result<JointVector, Error> {
-    let chain = SpatialChain::new(robot, q)?;
+    check_configuration(robot, q)?;
+    let chain = SpatialChain::at(robot, q);
     let zero = [0.0; MAX_JOINTS];
     let n = chain.dof();
     Ok(recursive_newton_euler(
@@ -94,10 +98,11 @@ pub fn gravity_torques(
 /// Forward pass, base to tip, with `v_0 = 0` and gravity as a fictitious acceleration of the
 /// base, `a_0 = -a_g = [0; -gravity]` (§5.3):
 /// - `v_i = v_{i-1} + S_i qd_i` (eq. 5.7),
-/// - `a_i = a_{i-1} + S_i qdd_i + Sdot_i qd_i` with `Sdot_i = v_i x S_i` (eq. 5.8; `S_i` is
-///   fixed in the parent link, and `S_i x S_i = 0`),
+/// - `a_i = a_{i-1} + S_i qdd_i + Sdot_i qd_i` with `Sdot_i = v_{i-1} x S_i` (eq. 5.8; `S_i`
+///   is fixed in the parent link; `v_i x S_i` is the same since `S_i x S_i = 0`),
 /// - `f_i = I_i a_i + v_i x* I_i v_i`, the net force on link `i` (eq. 5.9, the rigid-body
-///   equation of motion of §2.13).
+///   equation of motion of §2.13), evaluated about the link's centre of mass
+///   ([`RigidBody::net_force`](super::RigidBody::net_force)).
 ///
 /// Backward pass, tip to base: the force transmitted by joint `i` is
 /// `F_i = f_i + F_{i+1}` (eq. 5.10) and `tau_i = S_i^T F_i` (eq. 5.11).
@@ -123,10 +128,10 @@ pub fn recursive_newton_euler(
     let mut f = [Force::zero(); MAX_JOINTS];
     for i in 0..n {
         let s = chain.axis[i];
-        v += s * qd[i];
-        a += s * qdd[i] + v.cross_motion(&s) * qd[i];
-        let inertia = &chain.inertia[i];
-        f[i] = inertia.apply(&a) + v.cross_force(&inertia.apply(&v));
+        let s_qd = s * qd[i];
+        a += s * qdd[i] + v.cross_motion(&s_qd);
+        v += s_qd;
+        f[i] = chain.body[i].net_force(&v, &a);
     }
     let mut tau = JointVector::zeros(n);
     let mut transmitted = Force::zero();
