@@ -94,10 +94,10 @@ impl SpatialChain {
 /// in a robot description it almost always means data that was never filled in (a URDF
 /// importer lumps the inertials of fixed-joint children into their moving parent first).
 pub fn require_inertials(robot: &Robot) -> Result<(), Error> {
-    let moving = &robot.links()[1..];
-    if moving.iter().all(|link| link.inertial.is_some()) {
+    if robot.moving_links_have_inertials() {
         return Ok(());
     }
+    let moving = &robot.links()[1..];
     let (links, names) = moving
         .iter()
         .enumerate()

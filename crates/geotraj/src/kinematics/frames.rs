@@ -69,13 +69,12 @@ pub fn chain_frames(robot: &Robot, q: &[f64]) -> ChainFrames {
         base: *robot.base(),
     };
     let mut parent = *robot.base();
-    for (i, (joint, placement)) in robot.joints().iter().zip(robot.placements()).enumerate() {
+    for (i, (joint, step)) in robot.joints().iter().zip(robot.joint_steps()).enumerate() {
         // `parent * joint.origin`, skipping the origin's zero rotation entries.
-        let joint_frame = placement.after(&parent);
-        let axis = joint.axis.into_inner();
+        let joint_frame = step.origin.after(&parent);
         frames.joint_origin[i] = joint_frame.translation.vector;
         frames.revolute[i] = joint.kind == JointKind::Revolute;
-        parent = if axis == Vector3::z() {
+        parent = if step.about_z {
             // The DH case, about or along z: `R RotZ(q)` needs only the first two columns.
             let r = joint_frame.rotation.matrix();
             frames.axis[i] = r.column(2).into_owned();
@@ -96,7 +95,7 @@ pub fn chain_frames(robot: &Robot, q: &[f64]) -> ChainFrames {
                 ),
             }
         } else {
-            frames.axis[i] = joint_frame.rotation * axis;
+            frames.axis[i] = joint_frame.rotation * joint.axis.into_inner();
             joint_frame * joint.motion(q[i])
         };
         frames.link[i] = parent;

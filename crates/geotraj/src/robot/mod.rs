@@ -15,7 +15,7 @@ pub mod urdf;
 pub(crate) use inertial::MassDistribution;
 pub use inertial::{Inertial, Link};
 pub use joint::{Joint, JointKind, JointLimits};
-pub(crate) use placement::Placement;
+pub(crate) use placement::{JointStep, Placement};
 
 use crate::error::{Error, RobotError};
 use crate::linalg::{JointVector, MAX_JOINTS};
@@ -44,10 +44,11 @@ pub struct RobotSpec {
 pub struct Robot {
     spec: RobotSpec,
     /// What the per-configuration algorithms need of the spec, computed once (see
-    /// [`Robot::placements`]).
-    placements: Vec<Placement>,
+    /// [`Robot::joint_steps`]).
+    joint_steps: Vec<JointStep>,
     tool_placement: Placement,
     mass_distributions: Vec<MassDistribution>,
+    moving_links_have_inertials: bool,
 }
 
 impl Robot {
@@ -135,22 +136,20 @@ impl Robot {
                 check_inertial(&link.name, inertial)?;
             }
         }
-        let placements = spec
-            .joints
-            .iter()
-            .map(|j| Placement::new(&j.origin))
-            .collect();
+        let joint_steps = spec.joints.iter().map(JointStep::new).collect();
         let tool_placement = Placement::new(&spec.tool);
         let mass_distributions = spec
             .links
             .iter()
             .map(|link| MassDistribution::new(link.inertial.as_ref()))
             .collect();
+        let moving_links_have_inertials = spec.links[1..].iter().all(|l| l.inertial.is_some());
         Ok(Robot {
             spec,
-            placements,
+            joint_steps,
             tool_placement,
             mass_distributions,
+            moving_links_have_inertials,
         })
     }
 
@@ -189,9 +188,10 @@ impl Robot {
         &self.spec.tool
     }
 
-    /// The joint origins in the form forward kinematics composes fastest, base to tip.
-    pub(crate) fn placements(&self) -> &[Placement] {
-        &self.placements
+    /// What forward kinematics needs of each joint, in the form it composes fastest, base to
+    /// tip.
+    pub(crate) fn joint_steps(&self) -> &[JointStep] {
+        &self.joint_steps
     }
 
     /// The tool frame in the form forward kinematics composes fastest.
@@ -202,6 +202,11 @@ impl Robot {
     /// The links' mass properties in the form the dynamics algorithms use, base first.
     pub(crate) fn mass_distributions(&self) -> &[MassDistribution] {
         &self.mass_distributions
+    }
+
+    /// Whether every link but the base has mass properties (what the dynamics needs).
+    pub(crate) fn moving_links_have_inertials(&self) -> bool {
+        self.moving_links_have_inertials
     }
 
     /// Joint names, base to tip.

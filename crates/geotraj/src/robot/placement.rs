@@ -2,6 +2,7 @@
 //! `parent * placement`, the step of forward kinematics that every dynamics algorithm repeats
 //! per joint.
 
+use super::Joint;
 use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
 
 /// The rotation of a [`Placement`], by its exact sparsity. Robot descriptions mostly place
@@ -83,6 +84,26 @@ fn planar<const A: usize, const B: usize>(p: &Matrix3<f64>, block: &[f64; 4]) ->
     r.set_column(A, &(pa * block[0] + pb * block[2]));
     r.set_column(B, &(pa * block[1] + pb * block[3]));
     r
+}
+
+/// What forward kinematics needs of one joint, computed once: its origin and whether it moves
+/// about (or along) the z axis of its frame, the DH case, whose motion has a cheaper product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct JointStep {
+    /// The joint's origin on its parent link.
+    pub origin: Placement,
+    /// Whether the joint axis is exactly `z`.
+    pub about_z: bool,
+}
+
+impl JointStep {
+    /// The step of `joint`.
+    pub(crate) fn new(joint: &Joint) -> JointStep {
+        JointStep {
+            origin: Placement::new(&joint.origin),
+            about_z: joint.axis.into_inner() == Vector3::z(),
+        }
+    }
 }
 
 #[cfg(test)]
