@@ -32,7 +32,7 @@ pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     for i in (0..n).rev() {
         composite += chain.body[i].spatial_inertia();
         let f = composite.apply(&chain.axis[i]);
-        for j in 0..=i {
+        for j in 0..i + 1 {
             let mji = chain.axis[j].dot(&f);
             m.set(j, i, mji);
             m.set(i, j, mji);
