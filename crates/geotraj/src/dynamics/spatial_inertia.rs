@@ -142,11 +142,15 @@ impl RigidBody {
     pub fn spatial_inertia(&self) -> SpatialInertia {
         let c = &self.center_of_mass;
         let h = c * self.mass;
-        let parallel = Matrix3::from_diagonal_element(h.dot(c)) - h * c.transpose();
+        let hc = h.dot(c);
+        // Symmetric: six entries.
+        let entry = |j: usize, k: usize| self.central[(j, k)] - h[j] * c[k];
+        let (xx, yy, zz) = (entry(0, 0) + hc, entry(1, 1) + hc, entry(2, 2) + hc);
+        let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
         SpatialInertia {
             mass: self.mass,
             first_moment: h,
-            rotational: self.central + parallel,
+            rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         }
     }
 
