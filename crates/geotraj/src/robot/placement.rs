@@ -59,31 +59,35 @@ impl Placement {
     #[inline(always)]
     pub(crate) fn after(&self, parent: &IsometryMatrix3<f64>) -> IsometryMatrix3<f64> {
         let p = parent.rotation.matrix();
-        let rotation = match self.rotation {
-            PlacementRotation::Identity => *p,
-            PlacementRotation::Planar { k: 0, block } => planar::<1, 2>(p, &block),
-            PlacementRotation::Planar { k: 1, block } => planar::<2, 0>(p, &block),
-            PlacementRotation::Planar { block, .. } => planar::<0, 1>(p, &block),
-            PlacementRotation::General(m) => p * m,
-        };
+        let (x, y, z) = (p.column(0), p.column(1), p.column(2));
         let t = &self.translation;
-        let translation =
-            parent.translation.vector + p.column(0) * t.x + p.column(1) * t.y + p.column(2) * t.z;
+        let origin = parent.translation.vector + x * t.x + y * t.y + z * t.z;
+        let columns = match self.rotation {
+            PlacementRotation::Identity => [x.into_owned(), y.into_owned(), z.into_owned()],
+            // Fixing x: the y and z columns mix; fixing y: z and x; fixing z: x and y.
+            PlacementRotation::Planar { k: 0, block: b } => {
+                [x.into_owned(), y * b[0] + z * b[2], y * b[1] + z * b[3]]
+            }
+            PlacementRotation::Planar { k: 1, block: b } => {
+                [z * b[1] + x * b[3], y.into_owned(), z * b[0] + x * b[2]]
+            }
+            PlacementRotation::Planar { block: b, .. } => {
+                [x * b[0] + y * b[2], x * b[1] + y * b[3], z.into_owned()]
+            }
+            PlacementRotation::General(m) => {
+                let r = p * m;
+                [
+                    r.column(0).into_owned(),
+                    r.column(1).into_owned(),
+                    r.column(2).into_owned(),
+                ]
+            }
+        };
         IsometryMatrix3::from_parts(
-            Translation3::from(translation),
-            Rotation3::from_matrix_unchecked(rotation),
+            Translation3::from(origin),
+            Rotation3::from_matrix_unchecked(Matrix3::from_columns(&columns)),
         )
     }
-}
-
-/// `p R` for `R` that fixes the third coordinate axis and mixes axes `A` and `B` by `block`.
-#[inline]
-fn planar<const A: usize, const B: usize>(p: &Matrix3<f64>, block: &[f64; 4]) -> Matrix3<f64> {
-    let (pa, pb) = (p.column(A), p.column(B));
-    let mut r = *p;
-    r.set_column(A, &(pa * block[0] + pb * block[2]));
-    r.set_column(B, &(pa * block[1] + pb * block[3]));
-    r
 }
 
 /// What forward kinematics needs of one joint, computed once: its origin and whether it moves
