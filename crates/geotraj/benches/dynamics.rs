@@ -6,7 +6,9 @@ use geotraj::dynamics::{coriolis_vector, mass_matrix};
 use geotraj::geodesic::{
     solve_by_collocation, solve_geodesic, BoundaryValueOptions, CollocationOptions,
 };
-use geotraj::metric::{geodesic_acceleration, Metric, DEFAULT_SINGULAR_THRESHOLD};
+use geotraj::metric::{
+    geodesic_acceleration, geodesic_residual, Metric, DEFAULT_SINGULAR_THRESHOLD,
+};
 use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::JointVector;
 use std::hint::black_box;
@@ -42,6 +44,11 @@ fn bench_dynamics(c: &mut Criterion) {
             )
             .unwrap()
         })
+    });
+    // The collocation solver's hot loop: `M qdd + C qd` by one Newton-Euler pass.
+    let qdd = [0.3, 0.1, -0.2, 0.4, 0.1, -0.3, 0.2];
+    c.bench_function("panda kinetic geodesic residual", |b| {
+        b.iter(|| geodesic_residual(&robot, &kinetic, black_box(&q), &qd, &qdd))
     });
     let q1 = [0.5, -0.2, 0.3, -1.8, 0.2, 1.8, 0.8];
     let options = BoundaryValueOptions::default();
