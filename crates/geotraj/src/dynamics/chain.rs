@@ -19,7 +19,8 @@ use nalgebra::Vector3;
 /// frame instead, those transforms are the identity: the configuration enters only through
 /// `S_i` and `I_i` computed here from the world link poses of [`chain_frames`], and the
 /// recursions become plain sums. The joint-space results (`M`, `C qd`, `tau`) do not depend on
-/// the frame.
+/// the frame. Each `I_i` is kept by the link's mass, centre of mass and central inertia
+/// ([`RigidBody`]), the form in which the recursions apply it most cheaply.
 ///
 /// The motion subspace of joint `i` (a unit twist; Table 4.1) with world axis `z_i`
 /// through the point `o_i` is `S_i = [z_i; (o_i - O) x z_i]` (revolute) or `[0; z_i]`
