@@ -53,9 +53,9 @@ pub enum BoundaryValueMethod {
     /// geodesic is the joint line itself. Shooting also for RK4 (the paper's method) and a
     /// given initial velocity.
     Auto,
-    /// Single shooting with damped Newton steps ([`super::shooting`]).
+    /// Single shooting with damped Newton steps (the `geodesic::shooting` module).
     Shooting,
-    /// Chebyshev collocation only ([`super::collocation`]); its failure is the error.
+    /// Chebyshev collocation only ([`super::solve_by_collocation`]); its failure is the error.
     Collocation,
 }
 

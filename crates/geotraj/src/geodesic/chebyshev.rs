@@ -173,7 +173,7 @@ impl ChebyshevGrid {
 
     /// The grid of `degree`, built once per process and shared (the grids are pure functions
     /// of the degree; building one costs `O(N^3)`). `None` as for [`ChebyshevGrid::new`] or
-    /// above [`MAX_CACHED_DEGREE`].
+    /// above `MAX_CACHED_DEGREE` (128).
     pub fn cached(degree: usize) -> Option<&'static ChebyshevGrid> {
         static GRIDS: [OnceLock<Option<ChebyshevGrid>>; MAX_CACHED_DEGREE + 1] =
             [const { OnceLock::new() }; MAX_CACHED_DEGREE + 1];

@@ -529,7 +529,8 @@ fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
     }
 }
 
-/// Solves the geodesic from `q0` to `q1` by collocation (see the [module docs](self)).
+/// Solves the geodesic from `q0` to `q1` by collocation (the method is described in the
+/// module docs of `geodesic::collocation`).
 /// `speed_limit` bounds `|dq/ds|_inf` at the nodes (the runaway guard).
 ///
 /// Errors: [`Error::SingularMetric`] when `G` is singular at a node; [`Error::NoConvergence`]
