@@ -357,15 +357,12 @@ impl<'a> Stage<'a> {
         };
     }
 
-    fn samples(&self) -> MetricSamples {
+    /// `G` at the nodes, moved out for the next grid.
+    fn take_samples(&mut self) -> MetricSamples {
         MetricSamples {
             grid: self.grid,
-            g: self.g.clone(),
+            g: std::mem::take(&mut self.g),
         }
-    }
-
-    fn interior_len(&self) -> usize {
-        (self.grid.degree() - 1) * self.robot.dof()
     }
 
     /// The interior node values, flattened.
@@ -430,7 +427,6 @@ impl<'a> Stage<'a> {
         let mut anderson = Anderson::new();
         let mut previous = f64::INFINITY;
         let mut x = self.flat();
-        debug_assert_eq!(x.len(), self.interior_len());
         for k in 0..options.max_iterations {
             self.set_flat(&x);
             let (f, size) = self.correction()?;
@@ -612,16 +608,15 @@ pub fn solve_by_collocation(
         let half_tail = half_degree_tail(stage.grid, &stage.q);
         degree = next_degree(degree, tail, half_tail, tol, options.max_degree).min(2 * degree);
         let grid = grid_of(degree, tol)?;
-        let q: Vec<JointVector> = grid
+        let mut q: Vec<JointVector> = grid
             .nodes()
             .iter()
             .map(|&s| stage.grid.interpolate(&stage.q, s))
             .collect();
-        let mut q = q;
         // Keep the ends exact.
         q[0] = *q0;
         q[degree] = *q1;
-        let samples = stage.samples();
+        let samples = stage.take_samples();
         evaluations += std::mem::take(&mut stage.evaluations);
         stage = Stage::new(
             robot,

@@ -440,20 +440,6 @@ pub fn geodesic_residual(
     r
 }
 
-/// `G(q)` factored in place (it then holds its Cholesky factor `L`, for
-/// [`crate::linalg::cholesky::solve_factored`]), with the singularity test of
-/// [`MetricFactor::new`].
-pub fn factored_metric_tensor(
-    robot: &Robot,
-    metric: &Metric,
-    q: &[f64],
-    threshold: f64,
-) -> Result<JointMatrix, MetricSingularity> {
-    let mut g = metric_tensor(robot, metric, q);
-    MetricFactor::new(&mut g, threshold)?;
-    Ok(g)
-}
-
 /// Acceleration and jerk of the geodesic through one state, and the tool's motion along it
 /// (derivatives with respect to the geodesic's own parameter).
 #[derive(Clone, Copy, Debug)]
