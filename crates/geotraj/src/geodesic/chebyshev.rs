@@ -8,6 +8,7 @@
 //! (Trefethen, *Spectral Methods in MATLAB*, SIAM 2000, ch. 6; *Approximation Theory and
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
+use crate::linalg::complex_lu::{complex_mul, complex_recip, Complex};
 use crate::linalg::JointVector;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -49,13 +50,64 @@ pub struct DriftOperator {
     pub(crate) u: Vec<f64>,
     /// `T`, row-major.
     pub(crate) t: Vec<f64>,
-    /// The diagonal blocks of `T`: first index and size (1, or 2 for a complex pair).
-    pub(crate) blocks: Vec<(usize, usize)>,
+    /// The diagonal blocks of `T`, in order.
+    pub(crate) blocks: Vec<DriftBlock>,
+}
+
+/// One diagonal block of the quasi-triangular `T`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum DriftBlock {
+    /// A real eigenvalue `T[k][k]`.
+    Real { k: usize },
+    /// A 2 x 2 block `T_b` (rows and columns `k`, `k + 1`) with the complex pair
+    /// `lambda`, `conj(lambda)`, diagonalized as `T_b = P diag(lambda, conj lambda) P^{-1}`,
+    /// `P = [p, conj p]`. In the block's columns `Y_b - A Y_b T_b = R_b` becomes, with
+    /// `Z = Y_b P = [z, conj z]`, the one complex system `(I - lambda A) z = R_b p`, and then
+    /// `Y_b = 2 Re(z w)` with `w` the first row of `P^{-1}`.
+    Pair {
+        k: usize,
+        lambda: Complex,
+        p: [Complex; 2],
+        w: [Complex; 2],
+    },
+}
+
+impl DriftBlock {
+    /// The pair block of `T_b = [[a, b], [c, d]]` (row-major); `None` when its eigenvalues are
+    /// (nearly) real, where `P` would be (nearly) singular.
+    fn pair(k: usize, a: f64, b: f64, c: f64, d: f64) -> Option<DriftBlock> {
+        let mean = 0.5 * (a + d);
+        let half = 0.5 * (a - d);
+        let disc = half * half + b * c;
+        let imag = (-disc).max(0.0).sqrt();
+        let scale = mean.abs().max(imag);
+        if !imag.is_finite() || imag <= 1e-8 * scale || b == 0.0 {
+            return None;
+        }
+        let lambda = (mean, imag);
+        // T_b p = lambda p with p = (b, lambda - a).
+        let p = [(b, 0.0), (lambda.0 - a, lambda.1)];
+        // P^{-1} = [[conj p1, -conj p0], [-p1, p0]] / det, det = p0 conj p1 - conj p0 p1.
+        let conj = |z: Complex| (z.0, -z.1);
+        let det = {
+            let x = complex_mul(p[0], conj(p[1]));
+            let y = complex_mul(conj(p[0]), p[1]);
+            (x.0 - y.0, x.1 - y.1)
+        };
+        let inv_det = complex_recip(det);
+        let neg = |z: Complex| (-z.0, -z.1);
+        let w = [
+            complex_mul(conj(p[1]), inv_det),
+            complex_mul(neg(conj(p[0])), inv_det),
+        ];
+        Some(DriftBlock::Pair { k, lambda, p, w })
+    }
 }
 
 impl DriftOperator {
     /// From the row-major interior blocks `e = (D^2)_int^{-1}` and `d = D_int` (`m x m`);
-    /// `None` when the Schur iteration does not converge.
+    /// `None` when the Schur iteration does not converge or a 2 x 2 block's eigenvalues are
+    /// nearly real.
     fn new(e: &[f64], d: &[f64], m: usize) -> Option<DriftOperator> {
         use nalgebra::DMatrix;
         let e = DMatrix::from_row_slice(m, m, e);
@@ -71,19 +123,27 @@ impl DriftOperator {
         let mut blocks = Vec::new();
         let mut k = 0;
         while k < m {
-            let size = if k + 1 < m && t[(k + 1, k)].abs() > 1e-14 * scale {
-                2
+            if k + 1 < m && t[(k + 1, k)].abs() > 1e-14 * scale {
+                blocks.push(DriftBlock::pair(
+                    k,
+                    t[(k, k)],
+                    t[(k, k + 1)],
+                    t[(k + 1, k)],
+                    t[(k + 1, k + 1)],
+                )?);
+                k += 2;
             } else {
-                1
-            };
-            blocks.push((k, size));
-            k += size;
+                blocks.push(DriftBlock::Real { k });
+                k += 1;
+            }
         }
         // The sub-diagonal outside the 2 x 2 blocks is zero.
         let mut t = t;
-        for &(k, size) in &blocks {
-            if size == 1 && k + 1 < m {
-                t[(k + 1, k)] = 0.0;
+        for block in &blocks {
+            if let DriftBlock::Real { k } = *block {
+                if k + 1 < m {
+                    t[(k + 1, k)] = 0.0;
+                }
             }
         }
         Some(DriftOperator {

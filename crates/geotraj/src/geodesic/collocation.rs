@@ -15,9 +15,10 @@
 //! middle of the path, `dq'' - A dq' = da` ([`super::frozen_linearization`]). Without `A` this
 //! is Picard's iteration `Q'' = f(Q, Q')`, which contracts by about `|Gamma(v, .)| / pi` per
 //! step (0.2 to 0.3 on the Panda's kinetic move); with it, 0.05 to 0.08. Anderson mixing
-//! (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a little more off. `G` and `A` are
-//! evaluated again when the path has moved [`REFRESH_DISTANCE`] since; on a finer grid `G` is
-//! interpolated from the coarser one (it only preconditions).
+//! (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a little more off. `G^{-1}` is
+//! evaluated exactly on a coarse grid of degree [`METRIC_DEGREE`] along the path and
+//! interpolated to the nodes (it only preconditions: `G(q(s))` is as smooth as the path);
+//! it is evaluated again when the path has moved [`REFRESH_DISTANCE`] since.
 //!
 //! It starts at degree [`START_DEGREE`] on the joint-space line, iterates until the correction
 //! falls below the grid's own discretization error, then moves to the degree the decay of the
@@ -30,9 +31,9 @@
 use super::chebyshev::ChebyshevGrid;
 use super::frozen_linearization::{velocity_coupling, FrozenSolver};
 use crate::error::Error;
-use crate::linalg::cholesky::solve_factored;
+use crate::linalg::cholesky::{factor_in_place, inverse_factored, solve_factored};
 use crate::linalg::{JointMatrix, JointVector};
-use crate::metric::{geodesic_residual, metric_tensor, Metric, MetricFactor, MetricSingularity};
+use crate::metric::{geodesic_residual, metric_tensor, Metric, MetricFactor};
 use crate::robot::Robot;
 
 /// Options of the collocation solve.
@@ -95,58 +96,76 @@ struct Level {
     correction: f64,
 }
 
-/// Anderson mixing of the fixed-point map `x -> x + f(x)` with a short history.
+/// Anderson mixing of the fixed-point map `x -> x + f(x)` with a short history; its buffers
+/// are reused from one iteration to the next.
 struct Anderson {
-    /// Differences of successive iterates and of successive corrections.
+    /// Differences of successive iterates and of successive corrections, oldest first.
     dx: Vec<Vec<f64>>,
     df: Vec<Vec<f64>>,
-    last: Option<(Vec<f64>, Vec<f64>)>,
+    /// The previous iterate and correction, once there is one.
+    last_x: Vec<f64>,
+    last_f: Vec<f64>,
+    has_last: bool,
 }
 
 impl Anderson {
-    fn new() -> Anderson {
+    fn new(len: usize) -> Anderson {
         Anderson {
-            dx: Vec::new(),
-            df: Vec::new(),
-            last: None,
+            dx: Vec::with_capacity(ANDERSON_DEPTH),
+            df: Vec::with_capacity(ANDERSON_DEPTH),
+            last_x: vec![0.0; len],
+            last_f: vec![0.0; len],
+            has_last: false,
         }
     }
 
-    /// The next iterate from `x` and its correction `f`: `x + f - (dX + dF) gamma` with
-    /// `gamma = argmin |f - dF gamma|`.
-    fn next(&mut self, x: &[f64], f: &[f64]) -> Vec<f64> {
-        if let Some((px, pf)) = self.last.take() {
-            if self.dx.len() == ANDERSON_DEPTH {
-                self.dx.remove(0);
-                self.df.remove(0);
+    /// Replaces `x` by the next iterate from `x` and its correction `f`:
+    /// `x + f - (dX + dF) gamma` with `gamma = argmin |f - dF gamma|`.
+    fn advance(&mut self, x: &mut [f64], f: &[f64]) {
+        if self.has_last {
+            let (mut dx, mut df) = if self.dx.len() == ANDERSON_DEPTH {
+                (self.dx.remove(0), self.df.remove(0))
+            } else {
+                (vec![0.0; x.len()], vec![0.0; x.len()])
+            };
+            for (d, (a, b)) in dx.iter_mut().zip(x.iter().zip(&self.last_x)) {
+                *d = a - b;
             }
-            self.dx
-                .push(x.iter().zip(&px).map(|(a, b)| a - b).collect());
-            self.df
-                .push(f.iter().zip(&pf).map(|(a, b)| a - b).collect());
+            for (d, (a, b)) in df.iter_mut().zip(f.iter().zip(&self.last_f)) {
+                *d = a - b;
+            }
+            self.dx.push(dx);
+            self.df.push(df);
         }
-        self.last = Some((x.to_vec(), f.to_vec()));
-        let mut out: Vec<f64> = x.iter().zip(f).map(|(a, b)| a + b).collect();
+        self.last_x.copy_from_slice(x);
+        self.last_f.copy_from_slice(f);
+        self.has_last = true;
+        for (a, b) in x.iter_mut().zip(f) {
+            *a += b;
+        }
         if let Some(gamma) = least_squares(&self.df, f) {
             for ((g, dx), df) in gamma.iter().zip(&self.dx).zip(&self.df) {
-                for ((o, a), b) in out.iter_mut().zip(dx).zip(df) {
+                for ((o, a), b) in x.iter_mut().zip(dx).zip(df) {
                     *o -= g * (a + b);
                 }
             }
         }
-        out
     }
 
     fn reset(&mut self) {
         self.dx.clear();
         self.df.clear();
-        self.last = None;
+        self.has_last = false;
+    }
+
+    fn is_empty(&self) -> bool {
+        self.dx.is_empty()
     }
 }
 
 /// `argmin |b - sum_j gamma_j a_j|` by the normal equations (at most [`ANDERSON_DEPTH`]
 /// columns); `None` without columns or when they are (nearly) dependent.
-fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
+fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<JointVector> {
     let m = a.len();
     if m == 0 {
         return None;
@@ -175,246 +194,263 @@ fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
     if min_pivot < 1e-12 * scale {
         return None;
     }
-    Some(solve_factored(&l, &rhs).to_vec())
+    Some(solve_factored(&l, &rhs))
 }
 
-/// The Cholesky factor of `g`, with [`MetricFactor::new`]'s singularity test.
-fn cholesky_factor(g: &JointMatrix, threshold: f64) -> Result<JointMatrix, MetricSingularity> {
-    let mut l = *g;
-    MetricFactor::new(&mut l, threshold)?;
-    Ok(l)
-}
-
-/// `G` at every node of a grid (ends included), for interpolation onto the next grid.
+/// `G` evaluated exactly at the nodes of a coarse grid along the path.
 struct MetricSamples {
     grid: &'static ChebyshevGrid,
     g: Vec<JointMatrix>,
 }
 
-/// The problem at one degree: grid, node values, the metric at the nodes (exact, or
-/// interpolated from the previous degree: it only preconditions) and the frozen linearization.
+/// [`Error::SingularMetric`] at `s` and `q`.
+fn singular_at(s: f64, q: &JointVector, reciprocal_condition: f64, threshold: f64) -> Error {
+    Error::SingularMetric {
+        s,
+        q: q.to_vec(),
+        reciprocal_condition,
+        threshold,
+    }
+}
+
+impl MetricSamples {
+    /// `G` at the nodes of the degree-[`METRIC_DEGREE`] grid (of `grid` itself when that is
+    /// no finer), along the interpolant through `q` on `grid`. Fails with
+    /// [`Error::SingularMetric`] where `G` is singular by [`MetricFactor::new`]'s test.
+    fn along(
+        robot: &Robot,
+        metric: &Metric,
+        threshold: f64,
+        grid: &'static ChebyshevGrid,
+        q: &[JointVector],
+    ) -> Result<MetricSamples, Error> {
+        let coarse = match ChebyshevGrid::cached(METRIC_DEGREE) {
+            Some(c) if c.degree() < grid.degree() => c,
+            _ => grid,
+        };
+        let mut g = Vec::with_capacity(coarse.nodes().len());
+        for &s in coarse.nodes() {
+            let qs = grid.interpolate(q, s);
+            let gs = metric_tensor(robot, metric, &qs);
+            let mut l = gs;
+            MetricFactor::new(&mut l, threshold)
+                .map_err(|e| singular_at(s, &qs, e.reciprocal_condition, threshold))?;
+            g.push(gs);
+        }
+        Ok(MetricSamples { grid: coarse, g })
+    }
+
+    /// `G^{-1}` at the interior nodes of `grid` (node values `q`), from `G` interpolated there;
+    /// where the interpolated `G` is not positive definite, `G` is evaluated exactly (and
+    /// [`Error::SingularMetric`] returned when that is singular too).
+    fn inverse_at_interior_nodes(
+        &self,
+        robot: &Robot,
+        metric: &Metric,
+        threshold: f64,
+        grid: &ChebyshevGrid,
+        q: &[JointVector],
+    ) -> Result<Vec<JointMatrix>, Error> {
+        let mut weights = vec![0.0; self.g.len()];
+        let n = grid.degree();
+        let mut out = Vec::with_capacity(n - 1);
+        for i in 1..n {
+            let s = grid.nodes()[i];
+            self.grid.interpolation_weights(s, &mut weights);
+            let mut g = JointMatrix::zeros(self.g[0].dim());
+            for (w, gj) in weights.iter().zip(&self.g) {
+                g.accumulate(*w, gj);
+            }
+            if factor_in_place(&mut g).is_err() {
+                g = metric_tensor(robot, metric, &q[i]);
+                MetricFactor::new(&mut g, threshold)
+                    .map_err(|e| singular_at(s, &q[i], e.reciprocal_condition, threshold))?;
+            }
+            out.push(inverse_factored(&g));
+        }
+        Ok(out)
+    }
+
+    /// How many metric evaluations the samples took.
+    fn evaluations(&self) -> usize {
+        self.g.len()
+    }
+}
+
+/// The problem at one degree: grid, node values, the preconditioner (`G^{-1}` at the nodes,
+/// interpolated from exact samples, and the frozen linearization) and the working vectors.
 struct Stage<'a> {
     robot: &'a Robot,
     metric: &'a Metric,
     threshold: f64,
     grid: &'static ChebyshevGrid,
     q: Vec<JointVector>,
-    /// `G` at every node.
-    g: Vec<JointMatrix>,
-    /// Cholesky factors of `G` at the interior nodes.
-    factors: Vec<JointMatrix>,
+    samples: MetricSamples,
+    /// `G^{-1}` at the interior nodes.
+    inverse: Vec<JointMatrix>,
     /// The frozen velocity coupling `A`, and its solver on this grid.
-    coupling: Option<JointMatrix>,
+    coupling: JointMatrix,
     frozen: Option<FrozenSolver>,
     v: Vec<JointVector>,
     a: Vec<JointVector>,
     da: Vec<JointVector>,
     dq: Vec<JointVector>,
-    /// Distance moved (sum of corrections) since `G` and the coefficients were evaluated.
+    /// Distance moved (sum of corrections) since `G` was sampled.
     moved: f64,
     evaluations: usize,
 }
 
-/// When the path has moved this far (rad or m) since `G` and the frozen coefficients were
-/// evaluated, they are evaluated again (measured on the Panda: the first step from the joint
-/// line moves 0.14 rad, the later ones less than 0.01).
+/// When the path has moved this far (rad or m) since `G^{-1}` was sampled, it is sampled
+/// again (measured on the Panda: the first step from the joint line moves 0.14 rad, the later
+/// ones less than 0.01).
 const REFRESH_DISTANCE: f64 = 1e-2;
-/// The degree of the grid on which `G` is evaluated exactly (interpolated on finer grids).
+/// The degree of the grid on which `G^{-1}` is evaluated exactly (interpolated in between).
 const METRIC_DEGREE: usize = 4;
 
 impl<'a> Stage<'a> {
-    /// The stage on `grid` from node values `q`; `G` interpolated from `previous` when given
-    /// (evaluated exactly otherwise), and the frozen coefficients carried over when given
-    /// (evaluated at the middle node otherwise).
-    fn new(
+    /// The first stage on `grid` from node values `q`: samples `G^{-1}` and evaluates the
+    /// frozen coupling at the middle node.
+    fn first(
         robot: &'a Robot,
         metric: &'a Metric,
         threshold: f64,
         grid: &'static ChebyshevGrid,
         q: Vec<JointVector>,
-        previous: Option<&MetricSamples>,
-        coupling: Option<JointMatrix>,
     ) -> Result<Stage<'a>, Error> {
+        let samples = MetricSamples::along(robot, metric, threshold, grid, &q)?;
+        let inverse = samples.inverse_at_interior_nodes(robot, metric, threshold, grid, &q)?;
+        let n = grid.degree();
+        let mut v = q.clone();
+        grid.differentiate(&q, &mut v);
+        let mid = n / 2;
+        let coupling = velocity_coupling(robot, metric, &inverse[mid - 1], &q[mid], &v[mid]);
+        let evaluations = samples.evaluations() + robot.dof() + 2;
+        let mut stage = Stage::with(robot, metric, threshold, grid, q, samples, coupling);
+        stage.inverse = inverse;
+        stage.evaluations = evaluations;
+        Ok(stage)
+    }
+
+    /// The next stage on a finer `grid` from node values `q`, keeping this stage's samples of
+    /// `G^{-1}` and its coupling.
+    fn refine(self, grid: &'static ChebyshevGrid, q: Vec<JointVector>) -> Result<Stage<'a>, Error> {
+        let mut stage = Stage::with(
+            self.robot,
+            self.metric,
+            self.threshold,
+            grid,
+            q,
+            self.samples,
+            self.coupling,
+        );
+        stage.inverse = stage.samples.inverse_at_interior_nodes(
+            stage.robot,
+            stage.metric,
+            stage.threshold,
+            grid,
+            &stage.q,
+        )?;
+        Ok(stage)
+    }
+
+    fn with(
+        robot: &'a Robot,
+        metric: &'a Metric,
+        threshold: f64,
+        grid: &'static ChebyshevGrid,
+        q: Vec<JointVector>,
+        samples: MetricSamples,
+        coupling: JointMatrix,
+    ) -> Stage<'a> {
         let n = grid.degree();
         let zero = JointVector::zeros(robot.dof());
-        let mut stage = Stage {
+        Stage {
             robot,
             metric,
             threshold,
             grid,
             q,
-            g: Vec::new(),
-            factors: Vec::new(),
+            samples,
+            inverse: Vec::new(),
+            frozen: grid.drift().and_then(|op| FrozenSolver::new(op, coupling)),
             coupling,
-            frozen: None,
             v: vec![zero; n + 1],
             a: vec![zero; n + 1],
             da: vec![zero; n - 1],
             dq: vec![zero; n - 1],
             moved: 0.0,
             evaluations: 0,
-        };
-        let interpolated = previous.and_then(|p| stage.interpolate_metric(p));
-        match interpolated {
-            Some(()) => {}
-            None => stage.evaluate_metric()?,
-        }
-        match stage.coupling {
-            Some(_) => stage.build_frozen(),
-            None => stage.evaluate_coupling(),
-        }
-        Ok(stage)
-    }
-
-    /// `G` at every node, and its factors at the interior nodes: evaluated exactly at the
-    /// nodes of the degree-[`METRIC_DEGREE`] grid (a subset of this one's when the degrees
-    /// divide) and interpolated in between, or exactly everywhere when that fails or the grid
-    /// is no finer. `G(q(s))` is as smooth as the path, and only preconditions.
-    fn evaluate_metric(&mut self) -> Result<(), Error> {
-        if self.grid.degree() > METRIC_DEGREE {
-            if let Some(coarse) = ChebyshevGrid::cached(METRIC_DEGREE) {
-                let (robot, metric) = (self.robot, self.metric);
-                let samples = MetricSamples {
-                    grid: coarse,
-                    g: coarse
-                        .nodes()
-                        .iter()
-                        .map(|&s| metric_tensor(robot, metric, &self.grid.interpolate(&self.q, s)))
-                        .collect(),
-                };
-                self.evaluations += coarse.nodes().len();
-                if self.interpolate_metric(&samples).is_some() {
-                    return Ok(());
-                }
-            }
-        }
-        let (robot, metric) = (self.robot, self.metric);
-        self.g = self
-            .q
-            .iter()
-            .map(|q| metric_tensor(robot, metric, q))
-            .collect();
-        self.evaluations += self.q.len();
-        let n = self.grid.degree();
-        self.factors = (1..n)
-            .map(|i| {
-                cholesky_factor(&self.g[i], self.threshold).map_err(|e| Error::SingularMetric {
-                    s: self.grid.nodes()[i],
-                    q: self.q[i].to_vec(),
-                    reciprocal_condition: e.reciprocal_condition,
-                    threshold: self.threshold,
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(())
-    }
-
-    /// `G` at every node interpolated from `previous`; `None` when an interpolated `G` is not
-    /// positive definite.
-    fn interpolate_metric(&mut self, previous: &MetricSamples) -> Option<()> {
-        let mut weights = vec![0.0; previous.g.len()];
-        let dim = self.robot.dof();
-        self.g = self
-            .grid
-            .nodes()
-            .iter()
-            .map(|&s| {
-                previous.grid.interpolation_weights(s, &mut weights);
-                let mut g = JointMatrix::zeros(dim);
-                for (w, gj) in weights.iter().zip(&previous.g) {
-                    g.accumulate(*w, gj);
-                }
-                g
-            })
-            .collect();
-        let n = self.grid.degree();
-        self.factors = (1..n)
-            .map(|i| cholesky_factor(&self.g[i], self.threshold).ok())
-            .collect::<Option<Vec<_>>>()?;
-        Some(())
-    }
-
-    /// `A` at the middle node, and the solver.
-    fn evaluate_coupling(&mut self) {
-        let n = self.grid.degree();
-        self.grid.differentiate(&self.q, &mut self.v);
-        let mid = n / 2;
-        self.coupling = Some(velocity_coupling(
-            self.robot,
-            self.metric,
-            &self.factors[mid - 1],
-            &self.q[mid],
-            &self.v[mid],
-        ));
-        self.evaluations += self.robot.dof() + 2;
-        self.build_frozen();
-    }
-
-    fn build_frozen(&mut self) {
-        self.frozen = match (self.grid.drift(), self.coupling) {
-            (Some(op), Some(a)) => FrozenSolver::new(op, a),
-            _ => None,
-        };
-    }
-
-    /// `G` at the nodes, moved out for the next grid.
-    fn take_samples(&mut self) -> MetricSamples {
-        MetricSamples {
-            grid: self.grid,
-            g: std::mem::take(&mut self.g),
         }
     }
 
-    /// The interior node values, flattened.
-    fn flat(&self) -> Vec<f64> {
+    /// The number of interior values (flattened).
+    fn flat_len(&self) -> usize {
+        (self.grid.degree() - 1) * self.robot.dof()
+    }
+
+    /// The interior node values, flattened into `out`.
+    fn flatten_into(&self, out: &mut [f64]) {
+        let dof = self.robot.dof();
         let n = self.grid.degree();
-        self.q[1..n]
-            .iter()
-            .flat_map(|q| q.iter().copied())
-            .collect()
+        for (chunk, q) in out.chunks_exact_mut(dof).zip(&self.q[1..n]) {
+            chunk.copy_from_slice(q);
+        }
     }
 
     fn set_flat(&mut self, x: &[f64]) {
         let dof = self.robot.dof();
         let n = self.grid.degree();
-        for (i, q) in self.q[1..n].iter_mut().enumerate() {
-            q.copy_from_slice(&x[i * dof..(i + 1) * dof]);
+        for (q, chunk) in self.q[1..n].iter_mut().zip(x.chunks_exact(dof)) {
+            q.copy_from_slice(chunk);
         }
     }
 
-    /// The correction `dQ` at the interior nodes for the current `Q` (flattened), and
-    /// `|dQ|_inf`. Re-evaluates `G` and the frozen coefficients first when the path has moved
-    /// [`REFRESH_DISTANCE`] since they were evaluated.
-    fn correction(&mut self) -> Result<(Vec<f64>, f64), Error> {
+    /// The correction `dQ` at the interior nodes for the current `Q`, flattened into `out`,
+    /// and `|dQ|_inf`. Samples `G^{-1}` again first when the path has moved
+    /// [`REFRESH_DISTANCE`] since it was sampled.
+    fn correction(&mut self, out: &mut [f64]) -> Result<f64, Error> {
         let n = self.grid.degree();
         // Only G: the coupling evaluated on the joint line preconditions as well (measured:
         // the same 11 iterations on the Panda's move, 9 evaluations fewer).
         if self.moved > REFRESH_DISTANCE {
             self.moved = 0.0;
-            self.evaluate_metric()?;
+            self.samples =
+                MetricSamples::along(self.robot, self.metric, self.threshold, self.grid, &self.q)?;
+            self.evaluations += self.samples.evaluations();
+            self.inverse = self.samples.inverse_at_interior_nodes(
+                self.robot,
+                self.metric,
+                self.threshold,
+                self.grid,
+                &self.q,
+            )?;
         }
         self.grid.differentiate(&self.q, &mut self.v);
         self.grid.second_derivative(&self.q, &mut self.a);
         for i in 1..n {
             let r = geodesic_residual(self.robot, self.metric, &self.q[i], &self.v[i], &self.a[i]);
-            self.da[i - 1] = solve_factored(&self.factors[i - 1], &r).scaled(-1.0);
+            self.da[i - 1] = self.inverse[i - 1].transpose_mul_vector(&r).scaled(-1.0);
         }
         self.evaluations += n - 1;
         match &self.frozen {
             Some(f) => f.solve(&self.da, &mut self.dq),
             None => self.grid.solve_interior(&self.da, &mut self.dq),
         }
-        let flat: Vec<f64> = self.dq.iter().flat_map(|d| d.iter().copied()).collect();
-        let size = flat.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let dof = self.robot.dof();
+        let mut size = 0.0_f64;
+        for (chunk, d) in out.chunks_exact_mut(dof).zip(&self.dq) {
+            chunk.copy_from_slice(d);
+            size = size.max(d.max_abs());
+        }
         self.moved += size;
-        Ok((flat, size))
+        Ok(size)
     }
 
-    /// Iterates until the correction is below `target` (or, with `until_resolved`, below a
-    /// tenth of the grid's own discretization error, the tail). A correction whose square
-    /// over the previous one (the error left after applying it, for linear convergence) is
-    /// below `target` also ends it. `grace` iterations may pass before a slowly shrinking
-    /// correction counts as divergence.
+    /// Iterates until the correction is below `target` (or, with `until_resolved`, until the
+    /// error it leaves is below the grid's own discretization error, the tail). A correction
+    /// whose square over the previous one (the error left after applying it, for linear
+    /// convergence) is below `target` also ends it. `grace` iterations may pass before a
+    /// slowly shrinking correction counts as divergence.
     fn iterate(
         &mut self,
         target: f64,
@@ -424,12 +460,15 @@ impl<'a> Stage<'a> {
         done: usize,
         until_resolved: bool,
     ) -> Result<Level, Error> {
-        let mut anderson = Anderson::new();
+        let len = self.flat_len();
+        let mut anderson = Anderson::new(len);
         let mut previous = f64::INFINITY;
-        let mut x = self.flat();
+        let mut x = vec![0.0; len];
+        let mut f = vec![0.0; len];
+        self.flatten_into(&mut x);
         for k in 0..options.max_iterations {
             self.set_flat(&x);
-            let (f, size) = self.correction()?;
+            let size = self.correction(&mut f)?;
             let speed = self.v.iter().fold(0.0_f64, |m, v| m.max(v.max_abs()));
             let fail = |detail: String| Error::NoConvergence {
                 iterations: done + k + 1,
@@ -444,20 +483,30 @@ impl<'a> Stage<'a> {
                 )));
             }
             let ratio = size / previous;
-            let resolved = until_resolved && size <= 0.1 * self.grid.tail(&self.q);
-            let predicted = previous.is_finite() && ratio < 0.5 && ratio * size <= target;
-            if size <= target || resolved || predicted {
+            // The error left after taking this correction, for linear convergence.
+            let left = if previous.is_finite() && ratio < 0.5 {
+                ratio * size
+            } else {
+                f64::INFINITY
+            };
+            let resolved = until_resolved && {
+                let tail = self.grid.tail(&self.q);
+                size <= 0.1 * tail || left <= RESOLVED_FRACTION * tail
+            };
+            if size <= target || resolved || left <= target {
                 // Take the last correction too: it is the cheapest accuracy there is.
-                let y: Vec<f64> = x.iter().zip(&f).map(|(a, b)| a + b).collect();
-                self.set_flat(&y);
+                for (a, b) in x.iter_mut().zip(&f) {
+                    *a += b;
+                }
+                self.set_flat(&x);
                 self.grid.differentiate(&self.q, &mut self.v);
                 return Ok(Level {
                     iterations: k + 1,
-                    correction: if predicted { ratio * size } else { size },
+                    correction: size.min(left),
                 });
             }
             if k >= grace && size > DIVERGENCE_RATIO * previous {
-                if anderson.dx.is_empty() {
+                if anderson.is_empty() {
                     return Err(fail(format!(
                         "; collocation at degree {} does not contract (correction {size:.3e} \
                          after {previous:.3e})",
@@ -468,7 +517,7 @@ impl<'a> Stage<'a> {
                 anderson.reset();
             }
             previous = size;
-            x = anderson.next(&x, &f);
+            anderson.advance(&mut x, &f);
         }
         Err(Error::NoConvergence {
             iterations: done + options.max_iterations,
@@ -482,6 +531,10 @@ impl<'a> Stage<'a> {
         })
     }
 }
+
+/// A stage counts as resolved, and the solve moves to a finer grid, when the error its last
+/// correction leaves is below this fraction of the grid's tail.
+const RESOLVED_FRACTION: f64 = 0.0;
 
 /// The grid of `degree`, as an error when it cannot be built.
 fn grid_of(degree: usize, tolerance: f64) -> Result<&'static ChebyshevGrid, Error> {
@@ -549,15 +602,7 @@ pub fn solve_by_collocation(
         .iter()
         .map(|&s| JointVector::from_fn(q0.len(), |i| q0[i] + s * (q1[i] - q0[i])))
         .collect();
-    let mut stage = Stage::new(
-        robot,
-        metric,
-        options.singular_threshold,
-        grid,
-        q,
-        None,
-        None,
-    )?;
+    let mut stage = Stage::first(robot, metric, options.singular_threshold, grid, q)?;
     let mut iterations = 0;
     let mut evaluations = 0;
     // At the start degree, iterate until the correction is below the discretization error
@@ -616,17 +661,7 @@ pub fn solve_by_collocation(
         // Keep the ends exact.
         q[0] = *q0;
         q[degree] = *q1;
-        let samples = stage.take_samples();
-        evaluations += std::mem::take(&mut stage.evaluations);
-        stage = Stage::new(
-            robot,
-            metric,
-            options.singular_threshold,
-            grid,
-            q,
-            Some(&samples),
-            stage.coupling,
-        )?;
+        stage = stage.refine(grid, q)?;
         grace = 1;
     }
 }

@@ -13,37 +13,37 @@
 //! iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions
 //! per solve), so it is left out.
 
-use super::chebyshev::{apply, DriftOperator};
-use crate::linalg::cholesky::solve_factored;
-use crate::linalg::{DenseLu, JointMatrix, JointVector};
-use crate::metric::{geodesic_residual, Metric};
+use super::chebyshev::{apply, DriftBlock, DriftOperator};
+use crate::linalg::complex_lu::Complex;
+use crate::linalg::{ComplexLu, DenseLu, JointMatrix, JointVector};
+use crate::metric::{Metric, ResidualGeometry};
 use crate::robot::Robot;
 
 /// `A = -G^{-1} dr/dv` at one state, by forward differences of the residual (exact but for
-/// rounding: `r` is quadratic in `v`), about the geodesic through `(q, v)`. `factor` is the
-/// Cholesky factor of `G(q)`. Costs `n + 2` residuals.
+/// rounding: `r` is quadratic in `v`), about the geodesic through `(q, v)`. `inverse` is
+/// `G(q)^{-1}`. Costs one evaluation of the geometry at `q` and `n + 2` residuals on it.
 pub(super) fn velocity_coupling(
     robot: &Robot,
     metric: &Metric,
-    factor: &JointMatrix,
+    inverse: &JointMatrix,
     q: &JointVector,
     v: &JointVector,
 ) -> JointMatrix {
     let n = q.len();
+    let geometry = ResidualGeometry::new(robot, metric, q);
     // Linearize about the geodesic through (q, v): a = -G^{-1} b(q, v), what the path's
     // acceleration converges to (the current one may be far, e.g. 0 on the joint line).
     let zero = JointVector::zeros(n);
-    let a = solve_factored(factor, &geodesic_residual(robot, metric, q, v, &zero)).scaled(-1.0);
-    let r0 = geodesic_residual(robot, metric, q, v, &a);
+    let a = inverse
+        .transpose_mul_vector(&geometry.residual(v, &zero))
+        .scaled(-1.0);
+    let r0 = geometry.residual(v, &a);
     let mut coupling = JointMatrix::zeros(n);
     let h = 1e-7 * v.max_abs().max(1e-3);
     for k in 0..n {
         let mut vk = *v;
         vk[k] += h;
-        let col = solve_factored(
-            factor,
-            &geodesic_residual(robot, metric, q, &vk, &a).sub(&r0),
-        );
+        let col = inverse.transpose_mul_vector(&geometry.residual(&vk, &a).sub(&r0));
         for i in 0..n {
             coupling.set(i, k, -col[i] / h);
         }
@@ -51,67 +51,113 @@ pub(super) fn velocity_coupling(
     coupling
 }
 
-/// The factored diagonal blocks of `Y - A Y T` for one `A`.
+/// The factored diagonal blocks of `Y - A Y T` for one `A`: `I - t A` for a real eigenvalue
+/// `t` of `T`, the complex `I - lambda A` for a pair (see [`DriftBlock`]).
 pub(super) struct FrozenSolver {
     op: &'static DriftOperator,
-    a: JointMatrix,
-    lus: Vec<DenseLu>,
+    /// `A^T`, whose rows combine into `A x` in a loop that vectorizes.
+    a_transpose: JointMatrix,
+    lus: Vec<BlockLu>,
+}
+
+/// One diagonal block of `T` with its factor.
+enum BlockLu {
+    /// Column `k`, `I - T[k][k] A`.
+    Real { k: usize, lu: DenseLu },
+    /// Columns `k` and `k + 1`, `I - lambda A`, and the pair's `p` and `w` ([`DriftBlock`]).
+    Pair {
+        k: usize,
+        p: [Complex; 2],
+        w: [Complex; 2],
+        lu: Box<ComplexLu>,
+    },
 }
 
 impl FrozenSolver {
-    /// Factors the blocks `I - t_kk A` (and the coupled `2n x 2n` blocks of complex pairs);
-    /// `None` when one is singular.
+    /// Factors the blocks; `None` when one is singular.
     pub(super) fn new(op: &'static DriftOperator, a: JointMatrix) -> Option<FrozenSolver> {
         let n = a.dim();
-        let m = op.blocks.iter().map(|b| b.1).sum::<usize>();
-        let t = |i: usize, j: usize| op.t[i * m + j];
+        let m = op.u.len().isqrt();
         let mut lus = Vec::with_capacity(op.blocks.len());
-        for &(k, size) in &op.blocks {
-            let w = size * n;
-            let mut mat = vec![0.0; w * w];
-            for bi in 0..size {
-                for bj in 0..size {
-                    // Block (bi, bj) couples column k + bi with column k + bj through
-                    // T[k + bj][k + bi].
-                    let c = t(k + bj, k + bi);
-                    for i in 0..n {
-                        for j in 0..n {
-                            let id = if bi == bj && i == j { 1.0 } else { 0.0 };
-                            mat[(bi * n + i) * w + bj * n + j] = id - c * a.get(i, j);
-                        }
+        for block in &op.blocks {
+            let identity = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
+            lus.push(match *block {
+                DriftBlock::Real { k } => {
+                    let t = op.t[k * m + k];
+                    let mat = (0..n * n)
+                        .map(|e| identity(e / n, e % n) - t * a.get(e / n, e % n))
+                        .collect();
+                    BlockLu::Real {
+                        k,
+                        lu: DenseLu::new(mat, n)?,
                     }
                 }
-            }
-            lus.push(DenseLu::new(mat, w)?);
+                DriftBlock::Pair { k, lambda, p, w } => BlockLu::Pair {
+                    k,
+                    p,
+                    w,
+                    lu: Box::new(ComplexLu::from_fn(n, |i, j| {
+                        let x = a.get(i, j);
+                        (identity(i, j) - lambda.0 * x, -lambda.1 * x)
+                    })?),
+                },
+            });
         }
-        Some(FrozenSolver { op, a, lus })
+        Some(FrozenSolver {
+            op,
+            a_transpose: a.transpose(),
+            lus,
+        })
     }
 
     /// Solves `X (D^2)^T - A X D^T = G` (`g` and `out` hold one vector per interior node).
     pub(super) fn solve(&self, g: &[JointVector], out: &mut [JointVector]) {
-        let n = self.a.dim();
+        let n = self.a_transpose.dim();
         let m = g.len();
+        let op = self.op;
         let mut r = g.to_vec();
         let mut y = g.to_vec();
-        apply(&self.op.ut_e, g, &mut r);
-        let mut rhs = [0.0; 2 * crate::linalg::MAX_JOINTS];
-        for (&(k, size), lu) in self.op.blocks.iter().zip(&self.lus) {
-            for bi in 0..size {
-                // The right-hand side of column k + bi: R + A sum_{j < k} Y_j T[j][k + bi].
-                let col = k + bi;
-                let mut s = JointVector::zeros(n);
-                for (j, yj) in y.iter().enumerate().take(k) {
-                    s.accumulate(self.op.t[j * m + col], yj);
-                }
-                let val = r[col].add_scaled(1.0, &self.a.mul_vector(&s));
-                rhs[bi * n..(bi + 1) * n].copy_from_slice(&val);
+        apply(&op.ut_e, g, &mut r);
+        // The right-hand side of column `col`: R + A sum_{j < k} Y_j T[j][col].
+        let rhs = |y: &[JointVector], k: usize, col: usize| -> JointVector {
+            let mut s = JointVector::zeros(n);
+            for (j, yj) in y.iter().enumerate().take(k) {
+                s.accumulate(op.t[j * m + col], yj);
             }
-            lu.solve_in_place(&mut rhs[..size * n]);
-            for bi in 0..size {
-                y[k + bi].copy_from_slice(&rhs[bi * n..(bi + 1) * n]);
+            let mut v = self.a_transpose.transpose_mul_vector(&s);
+            v.accumulate(1.0, &r[col]);
+            v
+        };
+        for block in &self.lus {
+            match block {
+                BlockLu::Real { k, lu } => {
+                    let k = *k;
+                    let mut v = rhs(&y, k, k);
+                    lu.solve_in_place(&mut v);
+                    y[k] = v;
+                }
+                BlockLu::Pair { k, p, w, lu } => {
+                    let k = *k;
+                    let (r0, r1) = (rhs(&y, k, k), rhs(&y, k, k + 1));
+                    // z = (I - lambda A)^{-1} (r0 p0 + r1 p1).
+                    let mut zr = [0.0; crate::linalg::MAX_JOINTS];
+                    let mut zi = [0.0; crate::linalg::MAX_JOINTS];
+                    for i in 0..n {
+                        zr[i] = r0[i] * p[0].0 + r1[i] * p[1].0;
+                        zi[i] = r0[i] * p[0].1 + r1[i] * p[1].1;
+                    }
+                    lu.solve_in_place(&mut zr[..n], &mut zi[..n]);
+                    // Y_b = 2 Re(z w).
+                    for (c, wc) in w.iter().enumerate() {
+                        let yc = &mut y[k + c];
+                        for i in 0..n {
+                            yc[i] = 2.0 * (zr[i] * wc.0 - zi[i] * wc.1);
+                        }
+                    }
+                }
             }
         }
-        apply(&self.op.u, &y, out);
+        apply(&op.u, &y, out);
     }
 }
 

@@ -44,17 +44,7 @@ impl Cholesky {
 
     /// `A^{-1}`.
     pub fn inverse(&self) -> JointMatrix {
-        let n = self.l.dim();
-        let mut inv = JointMatrix::zeros(n);
-        for j in 0..n {
-            let mut e = JointVector::zeros(n);
-            e[j] = 1.0;
-            let col = self.solve(&e);
-            for i in 0..n {
-                inv.set(i, j, col[i]);
-            }
-        }
-        inv
+        inverse_factored(&self.l)
     }
 }
 
@@ -64,23 +54,28 @@ pub fn factor_in_place(a: &mut JointMatrix) -> Result<(), NotPositiveDefinite> {
     let n = a.dim();
     let rows = a.rows_mut();
     for j in 0..n {
-        let (row_j, below) = rows[j..].split_first_mut().expect("j < n");
-        let (lj, diag_and_right) = row_j.split_at_mut(j);
-        let d = diag_and_right[0] - lj.iter().map(|x| x * x).sum::<f64>();
+        let (above, from_j) = rows.split_at_mut(j);
+        let _ = above;
+        let (row_j, below) = from_j.split_first_mut().expect("j < n");
+        let mut d = row_j[j];
+        for x in &row_j[..j] {
+            d -= x * x;
+        }
         if !(d > 0.0 && d.is_finite()) {
             return Err(NotPositiveDefinite { pivot: j, value: d });
         }
         let djj = d.sqrt();
-        diag_and_right[0] = djj;
+        row_j[j] = djj;
         // The upper triangle of row j is cleared so that the storage holds exactly L.
-        diag_and_right[1..n - j].iter_mut().for_each(|x| *x = 0.0);
+        for x in &mut row_j[j + 1..n] {
+            *x = 0.0;
+        }
+        let lj = &row_j[..j];
         for row_i in below.iter_mut() {
-            let s = row_i[j]
-                - row_i[..j]
-                    .iter()
-                    .zip(lj.iter())
-                    .map(|(x, y)| x * y)
-                    .sum::<f64>();
+            let mut s = row_i[j];
+            for (x, y) in row_i[..j].iter().zip(lj) {
+                s -= x * y;
+            }
             row_i[j] = s / djj;
         }
     }
@@ -120,6 +115,45 @@ pub fn solve_factored(l: &JointMatrix, b: &JointVector) -> JointVector {
     x
 }
 
+/// `A^{-1} = L^{-T} L^{-1}` for a factor `L` from [`factor_in_place`], exactly symmetric:
+/// `W = L^{-1}` by forward substitution on the columns of the identity, then
+/// `A^{-1} = W^T W = sum_k w_k w_k^T` over the rows `w_k` of `W` (row updates of fixed
+/// width, which vectorize). About `n^3 / 2` multiplications.
+pub fn inverse_factored(l: &JointMatrix) -> JointMatrix {
+    let n = l.dim();
+    let mut inv_diag = [0.0; MAX_JOINTS];
+    for (i, r) in inv_diag.iter_mut().enumerate().take(n) {
+        *r = 1.0 / l.get(i, i);
+    }
+    // W = L^{-1}, lower triangular, row by row: W_i = (e_i - sum_{k < i} L_ik W_k) / L_ii.
+    let mut w = [[0.0; MAX_JOINTS]; MAX_JOINTS];
+    for i in 0..n {
+        let mut row = [0.0; MAX_JOINTS];
+        row[i] = 1.0;
+        for (k, wk) in w.iter().enumerate().take(i) {
+            let lik = l.get(i, k);
+            for (x, y) in row.iter_mut().zip(wk) {
+                *x -= lik * y;
+            }
+        }
+        for x in row.iter_mut() {
+            *x *= inv_diag[i];
+        }
+        w[i] = row;
+    }
+    // A^{-1} = sum_k w_k w_k^T; row j of the sum gains w_kj w_k (w_kj = 0 for j > k).
+    let mut inverse = JointMatrix::zeros(n);
+    let rows = inverse.rows_mut();
+    for (k, wk) in w.iter().enumerate().take(n) {
+        for (row, &wkj) in rows.iter_mut().zip(wk).take(k + 1) {
+            for (x, y) in row.iter_mut().zip(wk) {
+                *x += wkj * y;
+            }
+        }
+    }
+    inverse
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -132,6 +166,26 @@ mod tests {
             .unwrap()
             .solve(&JointVector::from_slice(&[2.0, 1.0]).unwrap());
         assert!((x[0] - 0.5).abs() < 1e-15 && x[1].abs() < 1e-15, "{x:?}");
+    }
+
+    #[test]
+    fn the_inverse_inverts_and_is_symmetric() {
+        let n = 7;
+        // A = B B^T + n I, with B a fixed pseudo-random matrix.
+        let b = JointMatrix::from_fn(n, |i, j| ((3 * i + 7 * j) as f64).sin());
+        let a = JointMatrix::from_fn(n, |i, j| {
+            (0..n).map(|k| b.get(i, k) * b.get(j, k)).sum::<f64>()
+                + if i == j { n as f64 } else { 0.0 }
+        });
+        let inv = Cholesky::new(&a).unwrap().inverse();
+        for i in 0..n {
+            for j in 0..n {
+                let p: f64 = (0..n).map(|k| a.get(i, k) * inv.get(k, j)).sum();
+                let e = if i == j { 1.0 } else { 0.0 };
+                assert!((p - e).abs() < 1e-13, "({i}, {j}): {p}");
+                assert_eq!(inv.get(i, j), inv.get(j, i));
+            }
+        }
     }
 
     #[test]

@@ -94,17 +94,30 @@ impl JointMatrix {
         })
     }
 
+    /// `self^T * x`, as the combination `sum_i x_i row_i` of the rows: a fixed trip count per
+    /// row that vectorizes (for a symmetric matrix, `self * x`).
+    #[inline]
+    pub fn transpose_mul_vector(&self, x: &JointVector) -> JointVector {
+        let mut out = JointVector::zeros(self.n);
+        for (row, xi) in self.data[..self.n].iter().zip(x.iter()) {
+            out.accumulate_slice(*xi, row);
+        }
+        out
+    }
+
     /// `x^T self y`.
     pub fn quadratic_form(&self, x: &JointVector, y: &JointVector) -> f64 {
         x.dot(&self.mul_vector(y))
     }
 
-    /// `self += k * other` over the whole inline storage (entries outside the `n x n` block
-    /// are zero in every matrix): a fixed trip count that vectorizes.
+    /// `self += k * other` over the first `n` rows of the inline storage, each in full width
+    /// (entries outside the `n x n` block are zero in every matrix): a fixed trip count per
+    /// row that vectorizes.
     #[inline]
     pub fn accumulate(&mut self, k: f64, other: &JointMatrix) {
         debug_assert_eq!(self.n, other.n);
-        for (a, b) in self.data.iter_mut().zip(&other.data) {
+        let n = self.n;
+        for (a, b) in self.data[..n].iter_mut().zip(&other.data[..n]) {
             for (x, y) in a.iter_mut().zip(b) {
                 *x += k * y;
             }

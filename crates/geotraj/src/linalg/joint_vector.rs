@@ -63,6 +63,15 @@ impl JointVector {
         }
     }
 
+    /// `self += k * x` over the whole inline storage, from a full-width row (entries past `len`
+    /// must be zero).
+    #[inline]
+    pub(crate) fn accumulate_slice(&mut self, k: f64, x: &[f64; MAX_JOINTS]) {
+        for (a, b) in self.data.iter_mut().zip(x) {
+            *a += k * b;
+        }
+    }
+
     /// Dot product.
     pub fn dot(&self, other: &JointVector) -> f64 {
         self.iter().zip(other.iter()).map(|(a, b)| a * b).sum()

@@ -6,10 +6,12 @@
 mod christoffel;
 mod joint;
 mod pose;
+mod residual;
 
 pub use christoffel::{christoffel_symbols, metric_tensor_derivative, Christoffel};
 pub use joint::JointMetric;
 pub use pose::PoseMetric;
+pub use residual::ResidualGeometry;
 
 use crate::dynamics::{
     composite_rigid_body, recursive_newton_euler, recursive_newton_euler_derivative,
@@ -350,6 +352,11 @@ impl<'a> MetricFactor<'a> {
     pub fn solve(&self, rhs: &JointVector) -> JointVector {
         solve_factored(self.l, rhs)
     }
+
+    /// `G^{-1}` (exactly symmetric).
+    pub fn inverse(&self) -> JointMatrix {
+        crate::linalg::cholesky::inverse_factored(self.l)
+    }
 }
 
 /// Solves `G x = rhs`, failing when `G` is singular by [`MetricFactor::new`]'s test.
@@ -412,32 +419,7 @@ pub fn geodesic_residual(
     qd: &[f64],
     qdd: &[f64],
 ) -> JointVector {
-    let frames = chain_frames(robot, q);
-    let n = frames.dof();
-    let mut r = JointVector::zeros(n);
-    if let Some(w) = metric.pose_weights() {
-        let jac = jacobian(&frames);
-        let mut acc = velocity_product(&frames, qd);
-        let (l, a) = jac.mul_vector(qdd);
-        acc.linear += l;
-        acc.angular += a;
-        r = weighted_jt(w, &jac, &acc.linear, &acc.angular);
-    }
-    for t in &metric.terms {
-        if let MetricTerm::Joint(k) = &t.term {
-            for i in 0..n {
-                r[i] += t.weight * k.weights[i] * qdd[i];
-            }
-        }
-    }
-    if let Some(w) = metric.kinetic_weight() {
-        let chain = SpatialChain::from_frames(robot, &frames);
-        r = r.add_scaled(
-            w,
-            &recursive_newton_euler(&chain, qd, qdd, Vector3::zeros()),
-        );
-    }
-    r
+    ResidualGeometry::new(robot, metric, q).residual(qd, qdd)
 }
 
 /// Acceleration and jerk of the geodesic through one state, and the tool's motion along it

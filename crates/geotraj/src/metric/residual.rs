@@ -1,0 +1,87 @@
+//! The covariant residual `G(q) qdd + b(q, qd)` of a path (eq. 5 multiplied by `G`), with the
+//! geometry at `q` computed once for any number of velocities and accelerations: what the
+//! collocation solver evaluates at every node, and several times at one node for its
+//! linearization.
+
+use super::{weighted_jt, Metric, MetricTerm, PoseWeights};
+use crate::dynamics::{composite_rigid_body, recursive_newton_euler, SpatialChain};
+use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames, Jacobian};
+use crate::linalg::{JointMatrix, JointVector};
+use crate::robot::Robot;
+use nalgebra::Vector3;
+
+/// The parts of a metric at one configuration `q` that the residual needs: the frames and the
+/// Jacobian for pose terms, the links' rigid bodies for a kinetic term.
+pub struct ResidualGeometry<'a> {
+    metric: &'a Metric,
+    frames: ChainFrames,
+    pose: Option<(PoseWeights, Jacobian)>,
+    kinetic: Option<(f64, SpatialChain)>,
+}
+
+impl<'a> ResidualGeometry<'a> {
+    /// The geometry of `metric` for `robot` at `q`. A kinetic term needs inertial data on every
+    /// moving link (checked by `Metric::validate`; a link without it counts as massless here).
+    ///
+    /// # Panics
+    /// If `q.len() != robot.dof()`.
+    pub fn new(robot: &Robot, metric: &'a Metric, q: &[f64]) -> ResidualGeometry<'a> {
+        let frames = chain_frames(robot, q);
+        let pose = metric.pose_weights().map(|w| (w, jacobian(&frames)));
+        let kinetic = metric
+            .kinetic_weight()
+            .map(|w| (w, SpatialChain::from_frames(robot, &frames)));
+        ResidualGeometry {
+            metric,
+            frames,
+            pose,
+            kinetic,
+        }
+    }
+
+    /// `G(q) qdd + b(q, qd)`, computed without forming `G`: for the pose terms
+    /// `J^T W (J qdd + Jdot qd)` (the tool's acceleration pulled back), for the joint terms
+    /// `K qdd`, and for the kinetic term inverse dynamics without gravity, `M qdd + C qd`, by
+    /// one Newton-Euler pass. Zero exactly on a geodesic. Allocates nothing.
+    ///
+    /// # Panics
+    /// If `qd` or `qdd` do not have `q`'s length.
+    pub fn residual(&self, qd: &[f64], qdd: &[f64]) -> JointVector {
+        let n = self.frames.dof();
+        let mut r = JointVector::zeros(n);
+        if let Some((w, jac)) = &self.pose {
+            let mut acc = velocity_product(&self.frames, qd);
+            let (l, a) = jac.mul_vector(qdd);
+            acc.linear += l;
+            acc.angular += a;
+            r = weighted_jt(*w, jac, &acc.linear, &acc.angular);
+        }
+        for t in &self.metric.terms {
+            if let MetricTerm::Joint(k) = &t.term {
+                for i in 0..n {
+                    r[i] += t.weight * k.weights[i] * qdd[i];
+                }
+            }
+        }
+        if let Some((w, chain)) = &self.kinetic {
+            r = r.add_scaled(
+                *w,
+                &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()),
+            );
+        }
+        r
+    }
+
+    /// `G(q)` (eq. 11) from the same geometry.
+    pub fn metric_tensor(&self) -> JointMatrix {
+        let mut g = JointMatrix::zeros(self.frames.dof());
+        if let Some((w, jac)) = &self.pose {
+            super::weighted_jtj_into(*w, jac, &mut g);
+        }
+        self.metric.add_joint_terms(&mut g);
+        if let Some((w, chain)) = &self.kinetic {
+            g.accumulate(*w, &composite_rigid_body(chain));
+        }
+        g
+    }
+}
