@@ -1,7 +1,7 @@
 //! Cholesky factorization `A = L L^T` of a symmetric positive definite joint-space matrix.
 
 use super::joint_matrix::JointMatrix;
-use super::joint_vector::{JointVector, MAX_JOINTS};
+use super::joint_vector::{axpy_lanes, JointVector, MAX_JOINTS};
 
 /// The lower-triangular factor `L` of `A = L L^T`.
 #[derive(Clone, Copy, Debug)]
@@ -131,10 +131,7 @@ pub fn inverse_factored(l: &JointMatrix) -> JointMatrix {
         let mut row = [0.0; MAX_JOINTS];
         row[i] = 1.0;
         for (k, wk) in w.iter().enumerate().take(i) {
-            let lik = l.get(i, k);
-            for (x, y) in row.iter_mut().zip(wk) {
-                *x -= lik * y;
-            }
+            axpy_lanes(&mut row, -l.get(i, k), wk, n);
         }
         for x in row.iter_mut() {
             *x *= inv_diag[i];
@@ -146,9 +143,7 @@ pub fn inverse_factored(l: &JointMatrix) -> JointMatrix {
     let rows = inverse.rows_mut();
     for (k, wk) in w.iter().enumerate().take(n) {
         for (row, &wkj) in rows.iter_mut().zip(wk).take(k + 1) {
-            for (x, y) in row.iter_mut().zip(wk) {
-                *x += wkj * y;
-            }
+            axpy_lanes(row, wkj, wk, n);
         }
     }
     inverse

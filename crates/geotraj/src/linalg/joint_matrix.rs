@@ -1,6 +1,6 @@
 //! A square joint-space matrix with fixed capacity, stored inline (no heap).
 
-use super::joint_vector::{JointVector, MAX_JOINTS};
+use super::joint_vector::{axpy_lanes, JointVector, MAX_JOINTS};
 
 /// An `n x n` matrix, `n <= MAX_JOINTS`, stored inline, row-major.
 #[derive(Clone, Copy, PartialEq)]
@@ -110,17 +110,15 @@ impl JointMatrix {
         x.dot(&self.mul_vector(y))
     }
 
-    /// `self += k * other` over the first `n` rows of the inline storage, each in full width
-    /// (entries outside the `n x n` block are zero in every matrix): a fixed trip count per
-    /// row that vectorizes.
+    /// `self += k * other` over the first `n` rows, each by
+    /// [`axpy_lanes`](super::joint_vector::axpy_lanes) (entries outside the `n x n` block are
+    /// zero in every matrix).
     #[inline]
     pub fn accumulate(&mut self, k: f64, other: &JointMatrix) {
         debug_assert_eq!(self.n, other.n);
         let n = self.n;
         for (a, b) in self.data[..n].iter_mut().zip(&other.data[..n]) {
-            for (x, y) in a.iter_mut().zip(b) {
-                *x += k * y;
-            }
+            axpy_lanes(a, k, b, n);
         }
     }
 

@@ -9,6 +9,24 @@ use std::ops::{Deref, DerefMut};
 /// hot path (16 cost about 20% more per trajectory sample, measured with `cargo bench`).
 pub const MAX_JOINTS: usize = 12;
 
+/// `y += k x` on the first `len` entries rounded up to a multiple of four (entries past `len`
+/// are zero in both, so the extra lanes stay zero): whole chunks of four, which vectorize, and
+/// no more of them than `len` needs.
+#[inline(always)]
+pub(crate) fn axpy_lanes(y: &mut [f64; MAX_JOINTS], k: f64, x: &[f64; MAX_JOINTS], len: usize) {
+    #[inline(always)]
+    fn fixed<const W: usize>(y: &mut [f64; MAX_JOINTS], k: f64, x: &[f64; MAX_JOINTS]) {
+        for i in 0..W {
+            y[i] += k * x[i];
+        }
+    }
+    match len {
+        0..=4 => fixed::<4>(y, k, x),
+        5..=8 => fixed::<8>(y, k, x),
+        _ => fixed::<MAX_JOINTS>(y, k, x),
+    }
+}
+
 /// A vector of `len <= MAX_JOINTS` joint values (rad for revolute, m for prismatic joints),
 /// stored inline. Dereferences to `[f64]` of length `len`.
 #[derive(Clone, Copy, PartialEq)]
@@ -52,24 +70,20 @@ impl JointVector {
         v
     }
 
-    /// `self += k * x` over the whole inline storage: entries past `len` are zero in every
-    /// vector, so this equals the update of the first `len` entries, with a fixed trip count
-    /// that vectorizes (the collocation's matrix products).
+    /// `self += k * x` by [`axpy_lanes`]: entries past `len` are zero in every vector, so
+    /// this equals the update of the first `len` entries, in chunks that vectorize (the
+    /// collocation's matrix products).
     #[inline]
     pub fn accumulate(&mut self, k: f64, x: &JointVector) {
         debug_assert_eq!(self.len, x.len);
-        for (a, b) in self.data.iter_mut().zip(&x.data) {
-            *a += k * b;
-        }
+        axpy_lanes(&mut self.data, k, &x.data, self.len);
     }
 
-    /// `self += k * x` over the whole inline storage, from a full-width row (entries past `len`
-    /// must be zero).
+    /// `self += k * x` by [`axpy_lanes`], from a full-width row (entries past `len` must be
+    /// zero).
     #[inline]
     pub(crate) fn accumulate_slice(&mut self, k: f64, x: &[f64; MAX_JOINTS]) {
-        for (a, b) in self.data.iter_mut().zip(x) {
-            *a += k * b;
-        }
+        axpy_lanes(&mut self.data, k, x, self.len);
     }
 
     /// Dot product.

@@ -283,7 +283,7 @@ fn pose_bias(metric: &Metric, frames: &ChainFrames, qd: &[f64]) -> Option<Spatia
 /// # Panics
 /// If `q.len() != robot.dof()`.
 pub fn metric_tensor(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
-    metric_at(robot, metric, &chain_frames(robot, q)).g
+    ResidualGeometry::new(robot, metric, q).metric_tensor()
 }
 
 /// `G(q)` and `b(q, qd)`; for the pose term `b = J^T W Jdot qd` (design.md section 3), for the

@@ -14,9 +14,16 @@ use nalgebra::Vector3;
 /// Jacobian for pose terms, the links' rigid bodies for a kinetic term.
 pub struct ResidualGeometry<'a> {
     metric: &'a Metric,
-    frames: ChainFrames,
-    pose: Option<(PoseWeights, Jacobian)>,
+    dof: usize,
+    pose: Option<PoseGeometry>,
     kinetic: Option<(f64, SpatialChain)>,
+}
+
+/// What the pose terms need: their combined weights, the frames and the Jacobian.
+struct PoseGeometry {
+    weights: PoseWeights,
+    frames: ChainFrames,
+    jacobian: Jacobian,
 }
 
 impl<'a> ResidualGeometry<'a> {
@@ -26,16 +33,32 @@ impl<'a> ResidualGeometry<'a> {
     /// # Panics
     /// If `q.len() != robot.dof()`.
     pub fn new(robot: &Robot, metric: &'a Metric, q: &[f64]) -> ResidualGeometry<'a> {
-        let frames = chain_frames(robot, q);
-        let pose = metric.pose_weights().map(|w| (w, jacobian(&frames)));
-        let kinetic = metric
-            .kinetic_weight()
-            .map(|w| (w, SpatialChain::from_frames(robot, &frames)));
-        ResidualGeometry {
-            metric,
-            frames,
-            pose,
-            kinetic,
+        match metric.pose_weights() {
+            Some(weights) => {
+                let frames = chain_frames(robot, q);
+                let kinetic = metric
+                    .kinetic_weight()
+                    .map(|w| (w, SpatialChain::from_frames(robot, &frames)));
+                let jacobian = jacobian(&frames);
+                ResidualGeometry {
+                    metric,
+                    dof: robot.dof(),
+                    pose: Some(PoseGeometry {
+                        weights,
+                        frames,
+                        jacobian,
+                    }),
+                    kinetic,
+                }
+            }
+            None => ResidualGeometry {
+                metric,
+                dof: robot.dof(),
+                pose: None,
+                kinetic: metric
+                    .kinetic_weight()
+                    .map(|w| (w, SpatialChain::at(robot, q))),
+            },
         }
     }
 
@@ -47,14 +70,14 @@ impl<'a> ResidualGeometry<'a> {
     /// # Panics
     /// If `qd` or `qdd` do not have `q`'s length.
     pub fn residual(&self, qd: &[f64], qdd: &[f64]) -> JointVector {
-        let n = self.frames.dof();
+        let n = self.dof;
         let mut r = JointVector::zeros(n);
-        if let Some((w, jac)) = &self.pose {
-            let mut acc = velocity_product(&self.frames, qd);
-            let (l, a) = jac.mul_vector(qdd);
+        if let Some(p) = &self.pose {
+            let mut acc = velocity_product(&p.frames, qd);
+            let (l, a) = p.jacobian.mul_vector(qdd);
             acc.linear += l;
             acc.angular += a;
-            r = weighted_jt(*w, jac, &acc.linear, &acc.angular);
+            r = weighted_jt(p.weights, &p.jacobian, &acc.linear, &acc.angular);
         }
         for t in &self.metric.terms {
             if let MetricTerm::Joint(k) = &t.term {
@@ -74,9 +97,9 @@ impl<'a> ResidualGeometry<'a> {
 
     /// `G(q)` (eq. 11) from the same geometry.
     pub fn metric_tensor(&self) -> JointMatrix {
-        let mut g = JointMatrix::zeros(self.frames.dof());
-        if let Some((w, jac)) = &self.pose {
-            super::weighted_jtj_into(*w, jac, &mut g);
+        let mut g = JointMatrix::zeros(self.dof);
+        if let Some(p) = &self.pose {
+            super::weighted_jtj_into(p.weights, &p.jacobian, &mut g);
         }
         self.metric.add_joint_terms(&mut g);
         if let Some((w, chain)) = &self.kinetic {
