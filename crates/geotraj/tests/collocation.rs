@@ -5,7 +5,9 @@
 use geotraj::geodesic::{
     solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, Geodesic, SolvedBy,
 };
-use geotraj::metric::{geodesic_residual, geodesic_terms, JointMetric, Metric, MetricTerm};
+use geotraj::metric::{
+    geodesic_residual, geodesic_terms, JointMetric, Metric, MetricTerm, ResidualGeometry,
+};
 use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::{Error, JointVector, Robot};
 use rand::rngs::StdRng;
@@ -189,6 +191,23 @@ fn the_residual_is_g_times_the_acceleration_plus_b() {
         assert!(
             r.sub(&expected).max_abs() < 1e-12 * scale,
             "{r:?} vs {expected:?}"
+        );
+        // One geometry, several velocities and accelerations; and G from it.
+        let geometry = ResidualGeometry::new(&robot, &metric, &q);
+        for k in [0.0, 1.0, -2.5] {
+            let (vk, ak): (Vec<f64>, Vec<f64>) = v
+                .iter()
+                .zip(&a)
+                .map(|(x, y)| (k * x + y, x - k * y))
+                .unzip();
+            let once = geodesic_residual(&robot, &metric, &q, &vk, &ak);
+            assert_eq!(geometry.residual(&vk, &ak), once);
+        }
+        let g = geometry.metric_tensor();
+        assert!(
+            g.add_scaled(-1.0, &t.g).max_abs() < 1e-13 * t.g.max_abs(),
+            "{g:?} vs {:?}",
+            t.g
         );
     }
 }

@@ -87,7 +87,7 @@ impl<'a> ResidualGeometry<'a> {
             }
         }
         if let Some((w, chain)) = &self.kinetic {
-            r = r.add_scaled(
+            r.accumulate(
                 *w,
                 &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()),
             );
