@@ -493,13 +493,6 @@ impl<'a> Stage<'a> {
                 let tail = self.grid.tail(&self.q);
                 size <= 0.1 * tail || left <= RESOLVED_FRACTION * tail
             };
-                eprintln!(
-                    "deg {} k {k} size {size:.3e} ratio {ratio:.3} tail {:.3e} evals {}",
-                    self.grid.degree(),
-                    self.grid.tail(&self.q),
-                    self.evaluations
-                );
-            }
             if size <= target || resolved || left <= target {
                 // Take the last correction too: it is the cheapest accuracy there is.
                 for (a, b) in x.iter_mut().zip(&f) {
