@@ -408,7 +408,7 @@ pub enum Error {
     },
     /// Inverse kinematics failed: the goal pose is out of reach (with the distance), reachable
     /// only outside the joint limits (naming the joints), or the numerical solver did not
-    /// converge. Boxed because [`IkError`] can itself hold an [`Error`] (an invalid seed);
+    /// converge. Boxed because [`IkError`] can itself hold an [`Error`](enum@Error) (an invalid seed);
     /// [`From<IkError>`] unwraps that case instead of nesting it.
     #[error(transparent)]
     Ik(Box<IkError>),

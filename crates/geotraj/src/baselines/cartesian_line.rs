@@ -53,7 +53,7 @@ impl Default for CartesianLineOptions {
 
 /// The straight line from the tool pose at `q0` to `goal`, sampled per `sampling` (duration,
 /// rate and time law `s(t)`), with numerical IK at each sample seeded with the previous
-/// solution (the first with `q0`). See the [module docs](self).
+/// solution (the first with `q0`). See the module docs of `baselines::cartesian_line`.
 ///
 /// Errors: an invalid start (length, finite, limits) or sampling; [`Error::InvalidParameter`]
 /// for a non-positive `max_joint_step`; [`Error::CartesianLineBroken`] with the time when the

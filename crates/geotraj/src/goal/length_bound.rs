@@ -26,7 +26,7 @@ pub fn pose_distance(a: &IsometryMatrix3<f64>, b: &IsometryMatrix3<f64>) -> (f64
 }
 
 /// `sqrt(wl |p1 - p0|^2 + wa theta^2 + (q1 - q0)^T K (q1 - q0))`: no path from `q0` to `q1` is
-/// shorter in `metric` (see the [module docs](self)). `wl = sum w / L^2` and `wa = 2 sum w`
+/// shorter in `metric` (see the module docs of `goal::length_bound`). `wl = sum w / L^2` and `wa = 2 sum w`
 /// over the pose terms, `K = sum w K_k` over the joint terms.
 ///
 /// # Panics

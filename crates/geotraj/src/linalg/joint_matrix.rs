@@ -110,9 +110,8 @@ impl JointMatrix {
         x.dot(&self.mul_vector(y))
     }
 
-    /// `self += k * other` over the first `n` rows, each by
-    /// [`axpy_lanes`](super::joint_vector::axpy_lanes) (entries outside the `n x n` block are
-    /// zero in every matrix).
+    /// `self += k * other` over the first `n` rows, each in chunks of four lanes that
+    /// vectorize (entries outside the `n x n` block are zero in every matrix).
     #[inline]
     pub fn accumulate(&mut self, k: f64, other: &JointMatrix) {
         debug_assert_eq!(self.n, other.n);

@@ -70,7 +70,7 @@ impl JointVector {
         v
     }
 
-    /// `self += k * x` by [`axpy_lanes`]: entries past `len` are zero in every vector, so
+    /// `self += k * x` in chunks of four lanes: entries past `len` are zero in every vector, so
     /// this equals the update of the first `len` entries, in chunks that vectorize (the
     /// collocation's matrix products).
     #[inline]
@@ -79,8 +79,8 @@ impl JointVector {
         axpy_lanes(&mut self.data, k, &x.data, self.len);
     }
 
-    /// `self += k * x` by [`axpy_lanes`], from a full-width row (entries past `len` must be
-    /// zero).
+    /// `self += k * x` in chunks of four lanes, from a full-width row (entries past `len` must
+    /// be zero).
     #[inline]
     pub(crate) fn accumulate_slice(&mut self, k: f64, x: &[f64; MAX_JOINTS]) {
         axpy_lanes(&mut self.data, k, x, self.len);

@@ -34,7 +34,7 @@ pub enum MetricTerm {
     Pose(PoseMetric),
     /// A constant diagonal joint-space metric.
     Joint(JointMetric),
-    /// The kinetic-energy metric `G = M(q)`, `b = C(q, qd) qd` (the paper's ref. [21]):
+    /// The kinetic-energy metric `G = M(q)`, `b = C(q, qd) qd` (the paper's ref. \[21\]):
     /// geodesics are the arm's free, minimum-energy motions. Needs every moving link's inertial.
     Kinetic,
 }

@@ -75,7 +75,7 @@ pub struct PeakValues {
     /// `(value, joint, t)` of the largest `|qddd|`.
     pub jerk: (f64, usize, f64),
     /// `integral |qddd|^2 dt` by the trapezoidal rule (rad^2 / s^5): the smoothness measure of
-    /// the paper's ref. [2].
+    /// the paper's ref. \[2\].
     pub integrated_squared_jerk: f64,
 }
 
