@@ -240,10 +240,10 @@ impl MetricSamples {
         Ok(MetricSamples { grid: coarse, g })
     }
 
-    /// `G^{-1}` at the interior nodes of `grid` (node values `q`), from `G` interpolated there;
-    /// where the interpolated `G` is not positive definite, `G` is evaluated exactly (and
+    /// `G^{-1}` at every node of `grid` (node values `q`), from `G` interpolated there; where
+    /// the interpolated `G` is not positive definite, `G` is evaluated exactly (and
     /// [`Error::SingularMetric`] returned when that is singular too).
-    fn inverse_at_interior_nodes(
+    fn inverse_at_nodes(
         &self,
         robot: &Robot,
         metric: &Metric,
@@ -253,9 +253,8 @@ impl MetricSamples {
     ) -> Result<Vec<JointMatrix>, Error> {
         let mut weights = vec![0.0; self.g.len()];
         let n = grid.degree();
-        let mut out = Vec::with_capacity(n - 1);
-        for i in 1..n {
-            let s = grid.nodes()[i];
+        let mut out = Vec::with_capacity(n + 1);
+        for (i, &s) in grid.nodes().iter().enumerate() {
             self.grid.interpolation_weights(s, &mut weights);
             let mut g = JointMatrix::zeros(self.g[0].dim());
             for (w, gj) in weights.iter().zip(&self.g) {
@@ -277,6 +276,25 @@ impl MetricSamples {
     }
 }
 
+/// The interpolants through `values` (one matrix per node of `from`) at the nodes of `to`.
+fn interpolate_matrices(
+    from: &ChebyshevGrid,
+    values: &[JointMatrix],
+    to: &ChebyshevGrid,
+) -> Vec<JointMatrix> {
+    let mut weights = vec![0.0; values.len()];
+    let mut out = Vec::with_capacity(to.nodes().len());
+    for &s in to.nodes() {
+        from.interpolation_weights(s, &mut weights);
+        let mut m = JointMatrix::zeros(values[0].dim());
+        for (w, v) in weights.iter().zip(values) {
+            m.accumulate(*w, v);
+        }
+        out.push(m);
+    }
+    out
+}
+
 /// The problem at one degree: grid, node values, the preconditioner (`G^{-1}` at the nodes,
 /// interpolated from exact samples, and the frozen linearization) and the working vectors.
 struct Stage<'a> {
@@ -286,7 +304,7 @@ struct Stage<'a> {
     grid: &'static ChebyshevGrid,
     q: Vec<JointVector>,
     samples: MetricSamples,
-    /// `G^{-1}` at the interior nodes.
+    /// `G^{-1}` at every node.
     inverse: Vec<JointMatrix>,
     /// The frozen velocity coupling `A`, and its solver on this grid.
     coupling: JointMatrix,
@@ -318,12 +336,12 @@ impl<'a> Stage<'a> {
         q: Vec<JointVector>,
     ) -> Result<Stage<'a>, Error> {
         let samples = MetricSamples::along(robot, metric, threshold, grid, &q)?;
-        let inverse = samples.inverse_at_interior_nodes(robot, metric, threshold, grid, &q)?;
+        let inverse = samples.inverse_at_nodes(robot, metric, threshold, grid, &q)?;
         let n = grid.degree();
         let mut v = q.clone();
         grid.differentiate(&q, &mut v);
         let mid = n / 2;
-        let coupling = velocity_coupling(robot, metric, &inverse[mid - 1], &q[mid], &v[mid]);
+        let coupling = velocity_coupling(robot, metric, &inverse[mid], &q[mid], &v[mid]);
         let evaluations = samples.evaluations() + robot.dof() + 2;
         let mut stage = Stage::with(robot, metric, threshold, grid, q, samples, coupling);
         stage.inverse = inverse;
@@ -332,8 +350,11 @@ impl<'a> Stage<'a> {
     }
 
     /// The next stage on a finer `grid` from node values `q`, keeping this stage's samples of
-    /// `G^{-1}` and its coupling.
-    fn refine(self, grid: &'static ChebyshevGrid, q: Vec<JointVector>) -> Result<Stage<'a>, Error> {
+    /// `G` and its coupling; `G^{-1}` at the new nodes is interpolated from this stage's nodes
+    /// (a polynomial of this stage's degree through exact inverses: as good a preconditioner
+    /// as inverting there, measured, at a fraction of the cost).
+    fn refine(self, grid: &'static ChebyshevGrid, q: Vec<JointVector>) -> Stage<'a> {
+        let inverse = interpolate_matrices(self.grid, &self.inverse, grid);
         let mut stage = Stage::with(
             self.robot,
             self.metric,
@@ -343,14 +364,8 @@ impl<'a> Stage<'a> {
             self.samples,
             self.coupling,
         );
-        stage.inverse = stage.samples.inverse_at_interior_nodes(
-            stage.robot,
-            stage.metric,
-            stage.threshold,
-            grid,
-            &stage.q,
-        )?;
-        Ok(stage)
+        stage.inverse = inverse;
+        stage
     }
 
     fn with(
@@ -417,7 +432,7 @@ impl<'a> Stage<'a> {
             self.samples =
                 MetricSamples::along(self.robot, self.metric, self.threshold, self.grid, &self.q)?;
             self.evaluations += self.samples.evaluations();
-            self.inverse = self.samples.inverse_at_interior_nodes(
+            self.inverse = self.samples.inverse_at_nodes(
                 self.robot,
                 self.metric,
                 self.threshold,
@@ -429,7 +444,7 @@ impl<'a> Stage<'a> {
         self.grid.second_derivative(&self.q, &mut self.a);
         for i in 1..n {
             let r = geodesic_residual(self.robot, self.metric, &self.q[i], &self.v[i], &self.a[i]);
-            self.da[i - 1] = self.inverse[i - 1].transpose_mul_vector(&r).scaled(-1.0);
+            self.da[i - 1] = self.inverse[i].transpose_mul_vector(&r).scaled(-1.0);
         }
         self.evaluations += n - 1;
         match &self.frozen {
@@ -661,7 +676,7 @@ pub fn solve_by_collocation(
         // Keep the ends exact.
         q[0] = *q0;
         q[degree] = *q1;
-        stage = stage.refine(grid, q)?;
+        stage = stage.refine(grid, q);
         grace = 1;
     }
 }
