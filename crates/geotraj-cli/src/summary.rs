@@ -74,7 +74,17 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         f.robot.dof()
     );
     let _ = writeln!(s, "metric              {}", describe_metric(f.metric));
-    let _ = writeln!(s, "integrator          {}", f.integrator);
+    match rep.method {
+        SolvedBy::Shooting => {
+            let _ = writeln!(s, "integrator          {}", f.integrator);
+        }
+        SolvedBy::Collocation { .. } => {
+            let _ = writeln!(
+                s,
+                "solver              Chebyshev collocation (no integrator; see below)"
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "time law            {}, T = {} s",
