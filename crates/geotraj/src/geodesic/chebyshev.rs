@@ -434,6 +434,48 @@ fn invert(a: &[f64], m: usize) -> Option<Vec<f64>> {
 mod tests {
     use super::*;
 
+    #[test]
+    fn every_degree_has_a_drift_operator_whose_pairs_diagonalize_their_blocks() {
+        for degree in 2..=MAX_CACHED_DEGREE {
+            let grid = ChebyshevGrid::cached(degree).unwrap();
+            let op = grid
+                .drift()
+                .unwrap_or_else(|| panic!("degree {degree}: no drift operator"));
+            let m = degree - 1;
+            let mut covered = 0;
+            for block in &op.blocks {
+                match *block {
+                    DriftBlock::Real { k } => {
+                        assert_eq!(k, covered);
+                        covered += 1;
+                    }
+                    DriftBlock::Pair { k, lambda, p, w } => {
+                        assert_eq!(k, covered);
+                        covered += 2;
+                        let t = |i: usize, j: usize| (op.t[(k + i) * m + k + j], 0.0);
+                        // T_b p = lambda p, and w p = 1 (w is the first row of P^{-1}).
+                        for i in 0..2 {
+                            let tp = (0..2).fold((0.0, 0.0), |acc, j| {
+                                let x = complex_mul(t(i, j), p[j]);
+                                (acc.0 + x.0, acc.1 + x.1)
+                            });
+                            let lp = complex_mul(lambda, p[i]);
+                            let scale = lambda.0.hypot(lambda.1) * p[0].0.hypot(p[0].1).max(1.0);
+                            assert!(
+                                (tp.0 - lp.0).abs() + (tp.1 - lp.1).abs() < 1e-12 * scale,
+                                "degree {degree}, block {k}"
+                            );
+                        }
+                        let wp = complex_mul(w[0], p[0]);
+                        let wq = complex_mul(w[1], p[1]);
+                        assert!((wp.0 + wq.0 - 1.0).abs() < 1e-10 && (wp.1 + wq.1).abs() < 1e-10);
+                    }
+                }
+            }
+            assert_eq!(covered, m, "degree {degree}");
+        }
+    }
+
     fn sampled(grid: &ChebyshevGrid, f: impl Fn(f64) -> f64) -> Vec<JointVector> {
         grid.nodes()
             .iter()
