@@ -5,10 +5,10 @@
 use super::spatial::Motion;
 use super::spatial_inertia::RigidBody;
 use crate::error::Error;
-use crate::kinematics::{chain_frames, ChainFrames};
+use crate::kinematics::ChainFrames;
 use crate::linalg::MAX_JOINTS;
-use crate::robot::Robot;
-use nalgebra::Vector3;
+use crate::robot::{MassDistribution, Robot};
+use nalgebra::{IsometryMatrix3, Vector3};
 
 /// Joint axes and link inertias of a robot at a configuration `q`, in the fixed frame with world
 /// axes and reference point `O` = the base link's origin (world coordinates relative to the
@@ -17,7 +17,7 @@ use nalgebra::Vector3;
 /// Featherstone's algorithms (2008, Tables 5.1 and 6.2) work in link coordinates and carry
 /// every quantity across joints with the transforms `^iX_{lambda(i)}`. Expressed in one fixed
 /// frame instead, those transforms are the identity: the configuration enters only through
-/// `S_i` and `I_i` computed here from the world link poses of [`chain_frames`], and the
+/// `S_i` and `I_i` computed here from the world link poses of [`crate::kinematics::chain_frames`], and the
 /// recursions become plain sums. The joint-space results (`M`, `C qd`, `tau`) do not depend on
 /// the frame. Each `I_i` is kept by the link's mass, centre of mass and central inertia
 /// ([`RigidBody`]), the form in which the recursions apply it most cheaply.
@@ -46,41 +46,95 @@ impl SpatialChain {
     }
 
     /// As [`SpatialChain::new`] without its checks, for the callers that made them (returning
-    /// the chain itself rather than a `Result` saves copying it).
+    /// the chain itself rather than a `Result` saves copying it). One pass over the joints: each
+    /// step of forward kinematics (the paper's eq. 8) gives the joint's `S_i` and the link's
+    /// `I_i` at once, without keeping the frames ([`SpatialChain::from_frames`] computes the
+    /// same from [`crate::kinematics::chain_frames`], operation for operation).
     #[inline]
     pub(crate) fn at(robot: &Robot, q: &[f64]) -> SpatialChain {
-        SpatialChain::from_frames(robot, &chain_frames(robot, q))
+        let n = robot.dof();
+        assert_eq!(
+            q.len(),
+            n,
+            "SpatialChain: {} values for {n} joints",
+            q.len()
+        );
+        let base = robot.base();
+        let mut chain = SpatialChain::empty(n, base.translation.vector);
+        let mut parent = *base;
+        let bodies = &robot.mass_distributions()[1..];
+        for (i, ((step, body), &qi)) in robot.joint_steps().iter().zip(bodies).zip(q).enumerate() {
+            let link = step.apply(&parent, qi);
+            chain.set(
+                i,
+                body,
+                step.revolute(),
+                &link.joint_origin,
+                &link.axis,
+                &link.link,
+            );
+            parent = link.link;
+        }
+        chain
     }
 
     /// As [`SpatialChain::new`], from frames already computed at `q`; the robot must have been
     /// checked by [`require_inertials`] (links without inertial data count as massless here).
     pub fn from_frames(robot: &Robot, frames: &ChainFrames) -> SpatialChain {
         let n = frames.dof();
-        let reference = frames.base_origin();
-        let mut chain = SpatialChain {
+        let mut chain = SpatialChain::empty(n, frames.base_origin());
+        let bodies = &robot.mass_distributions()[1..n + 1];
+        for (i, body) in bodies.iter().enumerate() {
+            chain.set(
+                i,
+                body,
+                frames.revolute[i],
+                &frames.joint_origin[i],
+                &frames.axis[i],
+                &frames.link[i],
+            );
+        }
+        chain
+    }
+
+    /// A chain of `n` joints about the reference point `reference`, every axis zero and every
+    /// body massless until [`SpatialChain::set`].
+    #[inline(always)]
+    fn empty(n: usize, reference: Vector3<f64>) -> SpatialChain {
+        SpatialChain {
             n,
             reference,
             axis: [Motion::zero(); MAX_JOINTS],
             body: [RigidBody::zero(); MAX_JOINTS],
-        };
-        let bodies = &robot.mass_distributions()[1..];
-        for i in 0..n {
-            let z = frames.axis[i];
-            chain.axis[i] = if frames.revolute[i] {
-                Motion {
-                    angular: z,
-                    linear: (frames.joint_origin[i] - reference).cross(&z),
-                }
-            } else {
-                Motion {
-                    angular: Vector3::zeros(),
-                    linear: z,
-                }
-            };
-            chain.body[i] =
-                RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
         }
-        chain
+    }
+
+    /// Joint `i` with world axis `z` through the point `origin` (revolute or prismatic) and its
+    /// link `body` at world pose `link`: `S_i = [z; (origin - O) x z]` or `[0; z]` (Table 4.1)
+    /// and the link's rigid body about `O`.
+    #[inline(always)]
+    fn set(
+        &mut self,
+        i: usize,
+        body: &MassDistribution,
+        revolute: bool,
+        origin: &Vector3<f64>,
+        z: &Vector3<f64>,
+        link: &IsometryMatrix3<f64>,
+    ) {
+        let reference = self.reference;
+        self.axis[i] = if revolute {
+            Motion {
+                angular: *z,
+                linear: (origin - reference).cross(z),
+            }
+        } else {
+            Motion {
+                angular: Vector3::zeros(),
+                linear: *z,
+            }
+        };
+        self.body[i] = RigidBody::of_mass_distribution(body, link, &reference);
     }
 
     /// Number of joints.

@@ -1,8 +1,8 @@
 //! Forward kinematics (the paper's eq. 8): world poses of every link and of the tool.
 
 use crate::linalg::MAX_JOINTS;
-use crate::robot::{JointKind, Robot};
-use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
+use crate::robot::Robot;
+use nalgebra::{IsometryMatrix3, Vector3};
 
 /// World-frame geometry of the chain at one configuration `q`: what the Jacobian and the motion
 /// recursions need.
@@ -69,36 +69,13 @@ pub fn chain_frames(robot: &Robot, q: &[f64]) -> ChainFrames {
         base: *robot.base(),
     };
     let mut parent = *robot.base();
-    for (i, (joint, step)) in robot.joints().iter().zip(robot.joint_steps()).enumerate() {
-        // `parent * joint.origin`, skipping the origin's zero rotation entries.
-        let joint_frame = step.origin.after(&parent);
-        frames.joint_origin[i] = joint_frame.translation.vector;
-        frames.revolute[i] = joint.kind == JointKind::Revolute;
-        parent = if step.about_z {
-            // The DH case, about or along z: `R RotZ(q)` needs only the first two columns.
-            let r = joint_frame.rotation.matrix();
-            frames.axis[i] = r.column(2).into_owned();
-            match joint.kind {
-                JointKind::Revolute => {
-                    let (s, c) = q[i].sin_cos();
-                    let (x, y) = (r.column(0).into_owned(), r.column(1).into_owned());
-                    let rot =
-                        Matrix3::from_columns(&[x * c + y * s, y * c - x * s, frames.axis[i]]);
-                    IsometryMatrix3::from_parts(
-                        joint_frame.translation,
-                        Rotation3::from_matrix_unchecked(rot),
-                    )
-                }
-                JointKind::Prismatic => IsometryMatrix3::from_parts(
-                    Translation3::from(joint_frame.translation.vector + frames.axis[i] * q[i]),
-                    joint_frame.rotation,
-                ),
-            }
-        } else {
-            frames.axis[i] = joint_frame.rotation * joint.axis.into_inner();
-            joint_frame * joint.motion(q[i])
-        };
-        frames.link[i] = parent;
+    for (i, step) in robot.joint_steps().iter().enumerate() {
+        let link = step.apply(&parent, q[i]);
+        frames.joint_origin[i] = link.joint_origin;
+        frames.axis[i] = link.axis;
+        frames.revolute[i] = step.revolute();
+        frames.link[i] = link.link;
+        parent = link.link;
     }
     frames.tool = robot.tool_placement().after(&parent);
     frames

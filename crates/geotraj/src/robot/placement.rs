@@ -2,8 +2,8 @@
 //! `parent * placement`, the step of forward kinematics that every dynamics algorithm repeats
 //! per joint.
 
-use super::Joint;
-use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, Vector3};
+use super::{Joint, JointKind};
+use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, UnitVector3, Vector3};
 
 /// The rotation of a [`Placement`], by its exact sparsity. Robot descriptions mostly place
 /// joints without rotation or with a rotation about one coordinate axis (a URDF `rpy` with one
@@ -90,14 +90,31 @@ impl Placement {
     }
 }
 
-/// What forward kinematics needs of one joint, computed once: its origin and whether it moves
-/// about (or along) the z axis of its frame, the DH case, whose motion has a cheaper product.
+/// What forward kinematics needs of one joint, computed once: its origin, its kind and axis,
+/// and whether it moves about (or along) the z axis of its frame, the DH case, whose motion has
+/// a cheaper product.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct JointStep {
     /// The joint's origin on its parent link.
     pub origin: Placement,
     /// Whether the joint axis is exactly `z`.
     pub about_z: bool,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// The joint's unit axis in its own frame.
+    pub axis: UnitVector3<f64>,
+}
+
+/// The world geometry of one joint and the link it moves, at one joint value: one step of
+/// forward kinematics (the paper's eq. 8), `T_i = T_{i-1} origin_i motion_i(q_i)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LinkStep {
+    /// World position of the joint frame's origin (on the joint axis, fixed in the parent).
+    pub joint_origin: Vector3<f64>,
+    /// World unit axis `z_i` of the joint.
+    pub axis: Vector3<f64>,
+    /// World pose `T_i` of the link the joint moves.
+    pub link: IsometryMatrix3<f64>,
 }
 
 impl JointStep {
@@ -106,6 +123,65 @@ impl JointStep {
         JointStep {
             origin: Placement::new(&joint.origin),
             about_z: joint.axis.into_inner() == Vector3::z(),
+            kind: joint.kind,
+            axis: joint.axis,
+        }
+    }
+
+    /// Whether the joint is revolute.
+    #[inline(always)]
+    pub(crate) fn revolute(&self) -> bool {
+        self.kind == JointKind::Revolute
+    }
+
+    /// The joint frame `T_{i-1} origin_i` and the link pose `T_i = T_{i-1} origin_i
+    /// motion_i(q)` from the parent link's world pose `parent = T_{i-1}`. In the DH case (axis
+    /// `z`), `R RotZ(q)` needs only the first two columns of `R` mixed by `(cos q, sin q)`;
+    /// otherwise the dense product with [`Joint::motion`].
+    #[inline(always)]
+    pub(crate) fn apply(&self, parent: &IsometryMatrix3<f64>, q: f64) -> LinkStep {
+        // `parent * joint.origin`, skipping the origin's zero rotation entries.
+        let joint_frame = self.origin.after(parent);
+        let joint_origin = joint_frame.translation.vector;
+        if self.about_z {
+            let r = joint_frame.rotation.matrix();
+            let axis = r.column(2).into_owned();
+            let link = match self.kind {
+                JointKind::Revolute => {
+                    let (s, c) = q.sin_cos();
+                    let (x, y) = (r.column(0).into_owned(), r.column(1).into_owned());
+                    let rot = Matrix3::from_columns(&[x * c + y * s, y * c - x * s, axis]);
+                    IsometryMatrix3::from_parts(
+                        joint_frame.translation,
+                        Rotation3::from_matrix_unchecked(rot),
+                    )
+                }
+                JointKind::Prismatic => IsometryMatrix3::from_parts(
+                    Translation3::from(joint_origin + axis * q),
+                    joint_frame.rotation,
+                ),
+            };
+            LinkStep {
+                joint_origin,
+                axis,
+                link,
+            }
+        } else {
+            let motion = match self.kind {
+                JointKind::Revolute => IsometryMatrix3::from_parts(
+                    Translation3::identity(),
+                    Rotation3::from_axis_angle(&self.axis, q),
+                ),
+                JointKind::Prismatic => IsometryMatrix3::from_parts(
+                    Translation3::from(self.axis.into_inner() * q),
+                    Rotation3::identity(),
+                ),
+            };
+            LinkStep {
+                joint_origin,
+                axis: joint_frame.rotation * self.axis.into_inner(),
+                link: joint_frame * motion,
+            }
         }
     }
 }
