@@ -6,6 +6,7 @@ pub mod dense_lu;
 pub mod joint_matrix;
 pub mod joint_vector;
 pub mod lu;
+pub(crate) mod sin_cos;
 
 pub use cholesky::{Cholesky, NotPositiveDefinite};
 pub use dense_lu::DenseLu;

@@ -3,6 +3,7 @@
 //! per joint.
 
 use super::{Joint, JointKind};
+use crate::linalg::sin_cos::sin_cos;
 use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, UnitVector3, Vector3};
 
 /// The rotation of a [`Placement`], by its exact sparsity. Robot descriptions mostly place
@@ -148,7 +149,7 @@ impl JointStep {
             let axis = r.column(2).into_owned();
             let link = match self.kind {
                 JointKind::Revolute => {
-                    let (s, c) = q.sin_cos();
+                    let (s, c) = sin_cos(q);
                     let (x, y) = (r.column(0).into_owned(), r.column(1).into_owned());
                     let rot = Matrix3::from_columns(&[x * c + y * s, y * c - x * s, axis]);
                     IsometryMatrix3::from_parts(
