@@ -52,6 +52,40 @@ impl SpatialChain {
     /// same from [`crate::kinematics::chain_frames`], operation for operation).
     #[inline]
     pub(crate) fn at(robot: &Robot, q: &[f64]) -> SpatialChain {
+        let mut chain = SpatialChain::empty(robot.dof(), robot.base().translation.vector);
+        chain.fill(robot, q);
+        chain
+    }
+
+    /// `f` of the chain [`SpatialChain::at`] `q`, built in place in this stack frame rather
+    /// than returned (a chain is about 2 kB, and copying it costs as much as a joint's step).
+    #[inline(always)]
+    pub(crate) fn with<R>(robot: &Robot, q: &[f64], f: impl FnOnce(&SpatialChain) -> R) -> R {
+        let mut chain = SpatialChain::empty(robot.dof(), robot.base().translation.vector);
+        chain.fill(robot, q);
+        f(&chain)
+    }
+
+    /// Sets every joint of an [`SpatialChain::empty`] chain of `robot` to its value in `q`.
+    #[inline(always)]
+    fn fill(&mut self, robot: &Robot, q: &[f64]) {
+        SpatialChain::visit(robot, q, |i, s, body| {
+            self.axis[i] = s;
+            self.body[i] = body;
+        });
+    }
+
+    /// Calls `f(i, S_i, I_i)` for every joint `i` of `robot` at `q`, base to tip, in the
+    /// Plücker frame of [`SpatialChain`] (reference point: the base origin): each step of
+    /// forward kinematics (the paper's eq. 8, [`crate::kinematics::chain_frames`]'s step) gives
+    /// the joint's motion subspace and its link's rigid body, for the recursions that need
+    /// the joint's motion subspace and its link's rigid body. (A forward pass of a recursion
+    /// fused into this loop runs slower than the two loops: too many live values.)
+    ///
+    /// # Panics
+    /// If `q.len() != robot.dof()`.
+    #[inline(always)]
+    fn visit(robot: &Robot, q: &[f64], mut f: impl FnMut(usize, Motion, RigidBody)) {
         let n = robot.dof();
         assert_eq!(
             q.len(),
@@ -59,27 +93,23 @@ impl SpatialChain {
             "SpatialChain: {} values for {n} joints",
             q.len()
         );
-        let base = robot.base();
-        let mut chain = SpatialChain::empty(n, base.translation.vector);
-        let mut parent = *base;
+        let reference = robot.base().translation.vector;
+        let mut parent = *robot.base();
         let bodies = &robot.mass_distributions()[1..];
         for (i, ((step, body), &qi)) in robot.joint_steps().iter().zip(bodies).zip(q).enumerate() {
             let link = step.apply(&parent, qi);
-            chain.set(
+            f(
                 i,
-                body,
-                step.revolute(),
-                &link.joint_origin,
-                &link.axis,
-                &link.link,
+                motion_subspace(step.revolute(), &link.joint_origin, &link.axis, &reference),
+                RigidBody::of_mass_distribution(body, &link.link, &reference),
             );
             parent = link.link;
         }
-        chain
     }
 
     /// As [`SpatialChain::new`], from frames already computed at `q`; the robot must have been
     /// checked by [`require_inertials`] (links without inertial data count as massless here).
+    #[inline]
     pub fn from_frames(robot: &Robot, frames: &ChainFrames) -> SpatialChain {
         let n = frames.dof();
         let mut chain = SpatialChain::empty(n, frames.base_origin());
@@ -123,23 +153,36 @@ impl SpatialChain {
         link: &IsometryMatrix3<f64>,
     ) {
         let reference = self.reference;
-        self.axis[i] = if revolute {
-            Motion {
-                angular: *z,
-                linear: (origin - reference).cross(z),
-            }
-        } else {
-            Motion {
-                angular: Vector3::zeros(),
-                linear: *z,
-            }
-        };
+        self.axis[i] = motion_subspace(revolute, origin, z, &reference);
         self.body[i] = RigidBody::of_mass_distribution(body, link, &reference);
     }
 
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.n
+    }
+}
+
+/// The motion subspace of a joint with world axis `z` through the point `origin`, in Plücker
+/// coordinates about `reference` (Table 4.1): `[z; (origin - reference) x z]` (revolute) or
+/// `[0; z]` (prismatic).
+#[inline(always)]
+fn motion_subspace(
+    revolute: bool,
+    origin: &Vector3<f64>,
+    z: &Vector3<f64>,
+    reference: &Vector3<f64>,
+) -> Motion {
+    if revolute {
+        Motion {
+            angular: *z,
+            linear: (origin - reference).cross(z),
+        }
+    } else {
+        Motion {
+            angular: Vector3::zeros(),
+            linear: *z,
+        }
     }
 }
 

@@ -40,13 +40,9 @@ pub fn inverse_dynamics(
 pub fn coriolis_vector(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
-    Ok(recursive_newton_euler(
-        &chain,
-        qd,
-        &[0.0; MAX_JOINTS][..chain.dof()],
-        Vector3::zeros(),
-    ))
+    Ok(SpatialChain::with(robot, q, |chain| {
+        coriolis_of_chain(chain, qd)
+    }))
 }
 
 /// `M(q)` and `C(q, qd) qd` from one evaluation of the chain's geometry: what the
@@ -120,24 +116,80 @@ pub fn recursive_newton_euler(
         qd.len() == n && qdd.len() == n,
         "recursive_newton_euler: lengths"
     );
-    let mut v = Motion::zero();
-    let mut a = Motion {
-        angular: Vector3::zeros(),
-        linear: -gravity,
-    };
+    let mut pass = NewtonEuler::new(gravity);
     let mut f = [Force::zero(); MAX_JOINTS];
     for i in 0..n {
-        let s = chain.axis[i];
-        let s_qd = s * qd[i];
-        a += s * qdd[i] + v.cross_motion(&s_qd);
-        v += s_qd;
-        f[i] = chain.body[i].net_force(&v, &a);
+        f[i] = pass.step::<true>(&chain.axis[i], &chain.body[i], qd[i], qdd[i]);
     }
-    let mut tau = JointVector::zeros(n);
+    transmitted_forces(&chain.axis[..n], &f[..n])
+}
+
+/// `C(q, qd) qd` by [`recursive_newton_euler`] with `qdd = 0` and no gravity, without the
+/// `S_i qdd_i` terms; the chain is built in place ([`SpatialChain::with`]). The same
+/// operations on the same values as [`recursive_newton_euler`], without allocation.
+fn coriolis_of_chain(chain: &SpatialChain, qd: &[f64]) -> JointVector {
+    let n = chain.dof();
+    let mut pass = NewtonEuler::new(Vector3::zeros());
+    let mut f = [Force::zero(); MAX_JOINTS];
+    for i in 0..n {
+        f[i] = pass.step::<false>(&chain.axis[i], &chain.body[i], qd[i], 0.0);
+    }
+    transmitted_forces(&chain.axis[..n], &f[..n])
+}
+
+/// The forward pass of the recursive Newton-Euler algorithm (Table 5.1 in one fixed frame):
+/// the velocity and acceleration of the last link visited.
+struct NewtonEuler {
+    v: Motion,
+    a: Motion,
+}
+
+impl NewtonEuler {
+    /// At the base: `v_0 = 0` and `a_0 = -a_g = [0; -gravity]` (§5.3).
+    #[inline(always)]
+    fn new(gravity: Vector3<f64>) -> NewtonEuler {
+        NewtonEuler {
+            v: Motion::zero(),
+            a: Motion {
+                angular: Vector3::zeros(),
+                linear: -gravity,
+            },
+        }
+    }
+
+    /// The next link, moved by a joint with motion subspace `s` at `(qd, qdd)`:
+    /// `v_i = v_{i-1} + S_i qd_i` (eq. 5.7), `a_i = a_{i-1} + S_i qdd_i + v_{i-1} x S_i qd_i`
+    /// (eq. 5.8; without the `S_i qdd_i` term unless `ACCELERATION`, for `qdd = 0`), and the
+    /// link's net force `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9) by
+    /// [`RigidBody::net_force`].
+    #[inline(always)]
+    fn step<const ACCELERATION: bool>(
+        &mut self,
+        s: &Motion,
+        body: &super::RigidBody,
+        qd: f64,
+        qdd: f64,
+    ) -> Force {
+        let s_qd = *s * qd;
+        if ACCELERATION {
+            self.a += *s * qdd + self.v.cross_motion(&s_qd);
+        } else {
+            self.a += self.v.cross_motion(&s_qd);
+        }
+        self.v += s_qd;
+        body.net_force(&self.v, &self.a)
+    }
+}
+
+/// The backward pass: the force transmitted by joint `i`, `F_i = f_i + F_{i+1}` (eq. 5.10),
+/// and `tau_i = S_i^T F_i` (eq. 5.11), from the axes `S_i` and net link forces `f_i`.
+#[inline(always)]
+fn transmitted_forces(axis: &[Motion], f: &[Force]) -> JointVector {
+    let mut tau = JointVector::zeros(f.len());
     let mut transmitted = Force::zero();
-    for i in (0..n).rev() {
+    for i in (0..f.len()).rev() {
         transmitted += f[i];
-        tau[i] = chain.axis[i].dot(&transmitted);
+        tau[i] = axis[i].dot(&transmitted);
     }
     tau
 }

@@ -14,7 +14,7 @@ use crate::robot::Robot;
 /// [`Error::MissingInertial`] when a moving link has no mass properties.
 pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
     check_configuration(robot, q)?;
-    Ok(composite_rigid_body(&SpatialChain::at(robot, q)))
+    Ok(SpatialChain::with(robot, q, composite_rigid_body))
 }
 
 /// The composite-rigid-body algorithm on a chain in one fixed frame.
