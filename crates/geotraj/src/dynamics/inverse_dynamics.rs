@@ -4,6 +4,7 @@
 //! `g(q)`.
 
 use super::chain::{check_configuration, check_joint_count, SpatialChain};
+use super::link_frames::newton_euler_in_link_frames;
 use super::mass_matrix::composite_rigid_body;
 use super::spatial::{Force, Motion};
 use crate::error::Error;
@@ -14,6 +15,10 @@ use nalgebra::Vector3;
 /// The joint forces (N m for revolute, N for prismatic joints) that give `robot` at `q` the
 /// velocity `qd` and acceleration `qdd` under the gravitational acceleration `gravity` (world
 /// frame, m/s^2, e.g. `(0, 0, -9.81)`): `tau = M(q) qdd + C(q, qd) qd + g(q)`.
+///
+/// Computed by the recursive Newton-Euler algorithm in link coordinates (Table 5.1 as
+/// written), which needs no world geometry; [`recursive_newton_euler`] is the same on a
+/// [`SpatialChain`].
 ///
 /// Fails with [`Error::JointCount`] when a vector has the wrong length and
 /// [`Error::MissingInertial`] when a moving link has no mass properties.
@@ -27,8 +32,9 @@ pub fn inverse_dynamics(
     check_joint_count(robot, "qd", qd)?;
     check_joint_count(robot, "qdd", qdd)?;
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
-    Ok(recursive_newton_euler(&chain, qd, qdd, gravity))
+    Ok(newton_euler_in_link_frames::<true>(
+        robot, q, qd, qdd, gravity,
+    ))
 }
 
 /// `C(q, qd) qd`: the Coriolis and centrifugal joint forces, quadratic in `qd`; the recursive
@@ -40,13 +46,18 @@ pub fn inverse_dynamics(
 pub fn coriolis_vector(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
     check_configuration(robot, q)?;
-    Ok(SpatialChain::with(robot, q, |chain| {
-        coriolis_of_chain(chain, qd)
-    }))
+    Ok(newton_euler_in_link_frames::<false>(
+        robot,
+        q,
+        qd,
+        &[],
+        Vector3::zeros(),
+    ))
 }
 
-/// `M(q)` and `C(q, qd) qd` from one evaluation of the chain's geometry: what the
-/// kinetic-energy metric needs at each right-hand-side evaluation.
+/// `M(q)` and `C(q, qd) qd`: what the kinetic-energy metric needs at each right-hand-side
+/// evaluation; each as [`mass_matrix`](super::mass_matrix()) and [`coriolis_vector`] compute it
+/// (the Newton-Euler pass in link coordinates does not need the chain's world geometry).
 ///
 /// Errors as [`inverse_dynamics`].
 pub fn mass_matrix_and_coriolis(
@@ -56,14 +67,9 @@ pub fn mass_matrix_and_coriolis(
 ) -> Result<(JointMatrix, JointVector), Error> {
     check_joint_count(robot, "qd", qd)?;
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
-    let c = recursive_newton_euler(
-        &chain,
-        qd,
-        &[0.0; MAX_JOINTS][..chain.dof()],
-        Vector3::zeros(),
-    );
-    Ok((composite_rigid_body(&chain), c))
+    let m = SpatialChain::with(robot, q, composite_rigid_body);
+    let c = newton_euler_in_link_frames::<false>(robot, q, qd, &[], Vector3::zeros());
+    Ok((m, c))
 }
 
 /// `g(q) = dV/dq`, with `V(q) = -sum_k m_k gravity . c_k(q)` the potential energy: the joint
@@ -77,13 +83,12 @@ pub fn gravity_torques(
     gravity: Vector3<f64>,
 ) -> Result<JointVector, Error> {
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
     let zero = [0.0; MAX_JOINTS];
-    let n = chain.dof();
-    Ok(recursive_newton_euler(
-        &chain,
-        &zero[..n],
-        &zero[..n],
+    Ok(newton_euler_in_link_frames::<false>(
+        robot,
+        q,
+        &zero[..q.len()],
+        &[],
         gravity,
     ))
 }
@@ -119,20 +124,7 @@ pub fn recursive_newton_euler(
     let mut pass = NewtonEuler::new(gravity);
     let mut f = [Force::zero(); MAX_JOINTS];
     for i in 0..n {
-        f[i] = pass.step::<true>(&chain.axis[i], &chain.body[i], qd[i], qdd[i]);
-    }
-    transmitted_forces(&chain.axis[..n], &f[..n])
-}
-
-/// `C(q, qd) qd` by [`recursive_newton_euler`] with `qdd = 0` and no gravity, without the
-/// `S_i qdd_i` terms; the chain is built in place ([`SpatialChain::with`]). The same
-/// operations on the same values as [`recursive_newton_euler`], without allocation.
-fn coriolis_of_chain(chain: &SpatialChain, qd: &[f64]) -> JointVector {
-    let n = chain.dof();
-    let mut pass = NewtonEuler::new(Vector3::zeros());
-    let mut f = [Force::zero(); MAX_JOINTS];
-    for i in 0..n {
-        f[i] = pass.step::<false>(&chain.axis[i], &chain.body[i], qd[i], 0.0);
+        f[i] = pass.step(&chain.axis[i], &chain.body[i], qd[i], qdd[i]);
     }
     transmitted_forces(&chain.axis[..n], &f[..n])
 }
@@ -159,23 +151,12 @@ impl NewtonEuler {
 
     /// The next link, moved by a joint with motion subspace `s` at `(qd, qdd)`:
     /// `v_i = v_{i-1} + S_i qd_i` (eq. 5.7), `a_i = a_{i-1} + S_i qdd_i + v_{i-1} x S_i qd_i`
-    /// (eq. 5.8; without the `S_i qdd_i` term unless `ACCELERATION`, for `qdd = 0`), and the
-    /// link's net force `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9) by
-    /// [`RigidBody::net_force`].
+    /// (eq. 5.8), and the link's net force `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9) by
+    /// [`RigidBody::net_force`](super::RigidBody::net_force).
     #[inline(always)]
-    fn step<const ACCELERATION: bool>(
-        &mut self,
-        s: &Motion,
-        body: &super::RigidBody,
-        qd: f64,
-        qdd: f64,
-    ) -> Force {
+    fn step(&mut self, s: &Motion, body: &super::RigidBody, qd: f64, qdd: f64) -> Force {
         let s_qd = *s * qd;
-        if ACCELERATION {
-            self.a += *s * qdd + self.v.cross_motion(&s_qd);
-        } else {
-            self.a += self.v.cross_motion(&s_qd);
-        }
+        self.a += *s * qdd + self.v.cross_motion(&s_qd);
         self.v += s_qd;
         body.net_force(&self.v, &self.a)
     }

@@ -9,7 +9,9 @@
 //! in one fixed frame, world axes with the reference point at the base origin
 //! ([`SpatialChain`]). The world link poses come from [`crate::kinematics::chain_frames`], so no
 //! coordinate transform is applied inside the recursions and composite inertias are plain
-//! sums. Units SI: kg, m, s; joint forces in N m (revolute) and N (prismatic).
+//! sums. Inverse dynamics on its own (`tau`, `C qd`, `g`) runs the Newton-Euler recursion in
+//! link coordinates instead, which needs no world poses. Units SI: kg, m, s; joint forces in
+//! N m (revolute) and N (prismatic).
 //!
 //! Every algorithm is a plain function of `(robot, q, ...)` that allocates nothing (fixed
 //! arrays of [`crate::MAX_JOINTS`]); the functions on a [`SpatialChain`] let several of them
@@ -19,6 +21,7 @@
 mod chain;
 mod inverse_dynamics;
 mod inverse_dynamics_derivative;
+mod link_frames;
 mod mass_matrix;
 mod spatial;
 mod spatial_inertia;

@@ -38,6 +38,9 @@ pub(crate) struct MassDistribution {
     pub least_moment: f64,
     /// `a_2` and `a_3` (sqrt(kg) m), in the link frame.
     pub axes: [Vector3<f64>; 2],
+    /// The rotational inertia `I_c` about the centre of mass, link axes (kg m^2), for the
+    /// recursions that work in link coordinates.
+    pub inertia: Matrix3<f64>,
 }
 
 impl MassDistribution {
@@ -49,6 +52,7 @@ impl MassDistribution {
                 center_of_mass: Vector3::zeros(),
                 least_moment: 0.0,
                 axes: [Vector3::zeros(); 2],
+                inertia: Matrix3::zeros(),
             };
         };
         let eigen = inertial.inertia.symmetric_eigen();
@@ -64,6 +68,7 @@ impl MassDistribution {
             center_of_mass: inertial.center_of_mass,
             least_moment: least,
             axes: [axis(1), axis(2)],
+            inertia: inertial.inertia,
         }
     }
 }

@@ -100,6 +100,10 @@ pub(crate) struct JointStep {
     pub origin: Placement,
     /// Whether the joint axis is exactly `z`.
     pub about_z: bool,
+    /// The origin's rotation `R_o` (joint frame in the parent link frame), dense.
+    pub origin_rotation: Matrix3<f64>,
+    /// The origin's translation `p_o` (joint frame origin in parent link coordinates).
+    pub origin_translation: Vector3<f64>,
     /// Revolute or prismatic.
     pub kind: JointKind,
     /// The joint's unit axis in its own frame.
@@ -124,6 +128,8 @@ impl JointStep {
         JointStep {
             origin: Placement::new(&joint.origin),
             about_z: joint.axis.into_inner() == Vector3::z(),
+            origin_rotation: *joint.origin.rotation.matrix(),
+            origin_translation: joint.origin.translation.vector,
             kind: joint.kind,
             axis: joint.axis,
         }
@@ -133,6 +139,37 @@ impl JointStep {
     #[inline(always)]
     pub(crate) fn revolute(&self) -> bool {
         self.kind == JointKind::Revolute
+    }
+
+    /// The pose of the link the joint moves in its parent link's frame at `q`,
+    /// `origin_i motion_i(q) = (R, p)`: the rotation `R` (child axes in parent coordinates) and
+    /// the child origin `p` (parent coordinates). About `z`, `R = R_o RotZ(q)` mixes the first
+    /// two columns of `R_o` by `(cos q, sin q)`.
+    #[inline(always)]
+    pub(crate) fn relative(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
+        let r = &self.origin_rotation;
+        match self.kind {
+            JointKind::Revolute if self.about_z => {
+                let (s, c) = sin_cos(q);
+                let (x, y) = (r.column(0), r.column(1));
+                (
+                    Matrix3::from_columns(&[
+                        x * c + y * s,
+                        y * c - x * s,
+                        r.column(2).into_owned(),
+                    ]),
+                    self.origin_translation,
+                )
+            }
+            JointKind::Revolute => (
+                r * Rotation3::from_axis_angle(&self.axis, q).matrix(),
+                self.origin_translation,
+            ),
+            JointKind::Prismatic => (
+                *r,
+                self.origin_translation + r * (self.axis.into_inner() * q),
+            ),
+        }
     }
 
     /// The joint frame `T_{i-1} origin_i` and the link pose `T_i = T_{i-1} origin_i
