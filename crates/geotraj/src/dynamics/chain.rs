@@ -7,8 +7,8 @@ use super::spatial_inertia::RigidBody;
 use crate::error::Error;
 use crate::kinematics::ChainFrames;
 use crate::linalg::MAX_JOINTS;
-use crate::robot::{MassDistribution, Robot};
-use nalgebra::{IsometryMatrix3, Vector3};
+use crate::robot::Robot;
+use nalgebra::Vector3;
 
 /// Joint axes and link inertias of a robot at a configuration `q`, in the fixed frame with world
 /// axes and reference point `O` = the base link's origin (world coordinates relative to the
@@ -109,20 +109,27 @@ impl SpatialChain {
 
     /// As [`SpatialChain::new`], from frames already computed at `q`; the robot must have been
     /// checked by [`require_inertials`] (links without inertial data count as massless here).
-    #[inline]
     pub fn from_frames(robot: &Robot, frames: &ChainFrames) -> SpatialChain {
         let n = frames.dof();
-        let mut chain = SpatialChain::empty(n, frames.base_origin());
-        let bodies = &robot.mass_distributions()[1..n + 1];
-        for (i, body) in bodies.iter().enumerate() {
-            chain.set(
-                i,
-                body,
+        let reference = frames.base_origin();
+        let mut chain = SpatialChain {
+            n,
+            reference,
+            axis: [Motion::zero(); MAX_JOINTS],
+            body: [RigidBody::zero(); MAX_JOINTS],
+        };
+        // Written field by field into the chain (a `&mut self` helper here makes the compiler
+        // build the chain elsewhere and copy it out).
+        let bodies = &robot.mass_distributions()[1..];
+        for i in 0..n {
+            chain.axis[i] = motion_subspace(
                 frames.revolute[i],
                 &frames.joint_origin[i],
                 &frames.axis[i],
-                &frames.link[i],
+                &reference,
             );
+            chain.body[i] =
+                RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
         }
         chain
     }
@@ -137,24 +144,6 @@ impl SpatialChain {
             axis: [Motion::zero(); MAX_JOINTS],
             body: [RigidBody::zero(); MAX_JOINTS],
         }
-    }
-
-    /// Joint `i` with world axis `z` through the point `origin` (revolute or prismatic) and its
-    /// link `body` at world pose `link`: `S_i = [z; (origin - O) x z]` or `[0; z]` (Table 4.1)
-    /// and the link's rigid body about `O`.
-    #[inline(always)]
-    fn set(
-        &mut self,
-        i: usize,
-        body: &MassDistribution,
-        revolute: bool,
-        origin: &Vector3<f64>,
-        z: &Vector3<f64>,
-        link: &IsometryMatrix3<f64>,
-    ) {
-        let reference = self.reference;
-        self.axis[i] = motion_subspace(revolute, origin, z, &reference);
-        self.body[i] = RigidBody::of_mass_distribution(body, link, &reference);
     }
 
     /// Number of joints.
