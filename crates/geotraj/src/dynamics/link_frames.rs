@@ -139,3 +139,107 @@ fn to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, f: &Force) -> Force {
         force,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::{recursive_newton_euler, SpatialChain};
+    use crate::robot::{Inertial, Joint, JointKind, JointLimits, Link, RobotSpec};
+    use nalgebra::{IsometryMatrix3, Rotation3, Translation3, Unit};
+
+    /// Revolute and prismatic joints about and along `z` and along other axes, on rotated
+    /// origins, with a rotated base: every branch of the link-frame recursion.
+    fn mixed_chain() -> Robot {
+        let axes = [
+            (JointKind::Revolute, Vector3::z()),
+            (JointKind::Prismatic, Vector3::new(0.3, -0.5, 0.8)),
+            (JointKind::Revolute, Vector3::new(-0.6, 0.2, 0.4)),
+            (JointKind::Prismatic, Vector3::z()),
+            (JointKind::Revolute, Vector3::z()),
+        ];
+        let joints = axes
+            .iter()
+            .enumerate()
+            .map(|(i, &(kind, axis))| {
+                let k = i as f64;
+                Joint {
+                    name: format!("j{i}"),
+                    kind,
+                    origin: IsometryMatrix3::from_parts(
+                        Translation3::new(0.1 * k, -0.05, 0.2),
+                        Rotation3::from_euler_angles(0.3 * k, -0.2, 0.7 - 0.1 * k),
+                    ),
+                    axis: Unit::new_normalize(axis),
+                    limits: JointLimits::position(-3.0, 3.0),
+                }
+            })
+            .collect();
+        let links = (0..=axes.len())
+            .map(|i| Link {
+                name: format!("l{i}"),
+                inertial: (i > 0).then(|| Inertial {
+                    mass: 1.0 + 0.3 * i as f64,
+                    center_of_mass: Vector3::new(0.05, -0.02 * i as f64, 0.1),
+                    inertia: Matrix3::new(
+                        0.04, 0.003, -0.002, 0.003, 0.05, 0.001, -0.002, 0.001, 0.03,
+                    ),
+                }),
+            })
+            .collect();
+        Robot::new(RobotSpec {
+            name: "mixed".into(),
+            source: "test".into(),
+            base: IsometryMatrix3::from_parts(
+                Translation3::new(0.5, -1.0, 0.3),
+                Rotation3::from_euler_angles(0.4, -0.3, 1.1),
+            ),
+            joints,
+            links,
+            tool: IsometryMatrix3::identity(),
+        })
+        .unwrap()
+    }
+
+    /// The Franka Panda of `shared/robots/panda.urdf`: DH-like joints about `z`.
+    fn panda() -> Robot {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/robots/panda.urdf"
+        );
+        let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
+        crate::robot::urdf::robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
+    }
+
+    #[test]
+    fn matches_the_fixed_frame_recursion() {
+        let gravity = Vector3::new(0.3, -0.2, -9.81);
+        for robot in [mixed_chain(), panda()] {
+            let n = robot.dof();
+            let q: Vec<f64> = (0..n).map(|i| 0.7 - 0.45 * i as f64).collect();
+            let qd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64 - 2.0)).collect();
+            let qdd: Vec<f64> = (0..n).map(|i| 1.1 - 0.4 * i as f64).collect();
+            let chain = SpatialChain::new(&robot, &q).unwrap();
+            let zero = vec![0.0; n];
+            for (accelerated, g) in [(true, gravity), (false, gravity), (false, Vector3::zeros())] {
+                let (got, expected) = if accelerated {
+                    (
+                        newton_euler_in_link_frames::<true>(&robot, &q, &qd, &qdd, g),
+                        recursive_newton_euler(&chain, &qd, &qdd, g),
+                    )
+                } else {
+                    (
+                        newton_euler_in_link_frames::<false>(&robot, &q, &qd, &[], g),
+                        recursive_newton_euler(&chain, &qd, &zero, g),
+                    )
+                };
+                let scale = expected.max_abs();
+                let err = got.sub(&expected).max_abs();
+                assert!(
+                    err <= 1e-12 * scale,
+                    "{}: {got:?} vs {expected:?}",
+                    robot.name()
+                );
+            }
+        }
+    }
+}
