@@ -5,7 +5,7 @@
 use super::spatial::Motion;
 use super::spatial_inertia::RigidBody;
 use crate::error::Error;
-use crate::kinematics::{chain_frames, ChainFrames};
+use crate::kinematics::ChainFrames;
 use crate::linalg::MAX_JOINTS;
 use crate::robot::Robot;
 use nalgebra::Vector3;
@@ -17,7 +17,7 @@ use nalgebra::Vector3;
 /// Featherstone's algorithms (2008, Tables 5.1 and 6.2) work in link coordinates and carry
 /// every quantity across joints with the transforms `^iX_{lambda(i)}`. Expressed in one fixed
 /// frame instead, those transforms are the identity: the configuration enters only through
-/// `S_i` and `I_i` computed here from the world link poses of [`chain_frames`], and the
+/// `S_i` and `I_i` computed here from the world link poses of [`crate::kinematics::chain_frames`], and the
 /// recursions become plain sums. The joint-space results (`M`, `C qd`, `tau`) do not depend on
 /// the frame. Each `I_i` is kept by the link's mass, centre of mass and central inertia
 /// ([`RigidBody`]), the form in which the recursions apply it most cheaply.
@@ -46,10 +46,65 @@ impl SpatialChain {
     }
 
     /// As [`SpatialChain::new`] without its checks, for the callers that made them (returning
-    /// the chain itself rather than a `Result` saves copying it).
+    /// the chain itself rather than a `Result` saves copying it). One pass over the joints: each
+    /// step of forward kinematics (the paper's eq. 8) gives the joint's `S_i` and the link's
+    /// `I_i` at once, without keeping the frames ([`SpatialChain::from_frames`] computes the
+    /// same from [`crate::kinematics::chain_frames`], operation for operation).
     #[inline]
     pub(crate) fn at(robot: &Robot, q: &[f64]) -> SpatialChain {
-        SpatialChain::from_frames(robot, &chain_frames(robot, q))
+        let mut chain = SpatialChain::empty(robot.dof(), robot.base().translation.vector);
+        chain.fill(robot, q);
+        chain
+    }
+
+    /// `f` of the chain [`SpatialChain::at`] `q`, built in place in this stack frame rather
+    /// than returned (a chain is about 2 kB, and copying it costs as much as a joint's step).
+    #[inline(always)]
+    pub(crate) fn with<R>(robot: &Robot, q: &[f64], f: impl FnOnce(&SpatialChain) -> R) -> R {
+        let mut chain = SpatialChain::empty(robot.dof(), robot.base().translation.vector);
+        chain.fill(robot, q);
+        f(&chain)
+    }
+
+    /// Sets every joint of an [`SpatialChain::empty`] chain of `robot` to its value in `q`.
+    #[inline(always)]
+    fn fill(&mut self, robot: &Robot, q: &[f64]) {
+        SpatialChain::visit(robot, q, |i, s, body| {
+            self.axis[i] = s;
+            self.body[i] = body;
+        });
+    }
+
+    /// Calls `f(i, S_i, I_i)` for every joint `i` of `robot` at `q`, base to tip, in the
+    /// Plücker frame of [`SpatialChain`] (reference point: the base origin): each step of
+    /// forward kinematics (the paper's eq. 8, [`crate::kinematics::chain_frames`]'s step) gives
+    /// the joint's motion subspace and its link's rigid body, for the recursions that need
+    /// the joint's motion subspace and its link's rigid body. (A forward pass of a recursion
+    /// fused into this loop runs slower than the two loops: too many live values.)
+    ///
+    /// # Panics
+    /// If `q.len() != robot.dof()`.
+    #[inline(always)]
+    fn visit(robot: &Robot, q: &[f64], mut f: impl FnMut(usize, Motion, RigidBody)) {
+        let n = robot.dof();
+        assert_eq!(
+            q.len(),
+            n,
+            "SpatialChain: {} values for {n} joints",
+            q.len()
+        );
+        let reference = robot.base().translation.vector;
+        let mut parent = *robot.base();
+        let bodies = &robot.mass_distributions()[1..];
+        for (i, ((step, body), &qi)) in robot.joint_steps().iter().zip(bodies).zip(q).enumerate() {
+            let link = step.apply(&parent, qi);
+            f(
+                i,
+                motion_subspace(step.revolute(), &link.joint_origin, &link.axis, &reference),
+                RigidBody::of_mass_distribution(body, &link.link, &reference),
+            );
+            parent = link.link;
+        }
     }
 
     /// As [`SpatialChain::new`], from frames already computed at `q`; the robot must have been
@@ -63,29 +118,60 @@ impl SpatialChain {
             axis: [Motion::zero(); MAX_JOINTS],
             body: [RigidBody::zero(); MAX_JOINTS],
         };
+        // Written field by field into the chain (a `&mut self` helper here makes the compiler
+        // build the chain elsewhere and copy it out).
         let bodies = &robot.mass_distributions()[1..];
         for i in 0..n {
-            let z = frames.axis[i];
-            chain.axis[i] = if frames.revolute[i] {
-                Motion {
-                    angular: z,
-                    linear: (frames.joint_origin[i] - reference).cross(&z),
-                }
-            } else {
-                Motion {
-                    angular: Vector3::zeros(),
-                    linear: z,
-                }
-            };
+            chain.axis[i] = motion_subspace(
+                frames.revolute[i],
+                &frames.joint_origin[i],
+                &frames.axis[i],
+                &reference,
+            );
             chain.body[i] =
                 RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
         }
         chain
     }
 
+    /// A chain of `n` joints about the reference point `reference`, every axis zero and every
+    /// body massless until [`SpatialChain::set`].
+    #[inline(always)]
+    fn empty(n: usize, reference: Vector3<f64>) -> SpatialChain {
+        SpatialChain {
+            n,
+            reference,
+            axis: [Motion::zero(); MAX_JOINTS],
+            body: [RigidBody::zero(); MAX_JOINTS],
+        }
+    }
+
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.n
+    }
+}
+
+/// The motion subspace of a joint with world axis `z` through the point `origin`, in Plücker
+/// coordinates about `reference` (Table 4.1): `[z; (origin - reference) x z]` (revolute) or
+/// `[0; z]` (prismatic).
+#[inline(always)]
+fn motion_subspace(
+    revolute: bool,
+    origin: &Vector3<f64>,
+    z: &Vector3<f64>,
+    reference: &Vector3<f64>,
+) -> Motion {
+    if revolute {
+        Motion {
+            angular: *z,
+            linear: (origin - reference).cross(z),
+        }
+    } else {
+        Motion {
+            angular: Vector3::zeros(),
+            linear: *z,
+        }
     }
 }
 

@@ -4,6 +4,7 @@
 //! `g(q)`.
 
 use super::chain::{check_configuration, check_joint_count, SpatialChain};
+use super::link_frames::newton_euler_in_link_frames;
 use super::mass_matrix::composite_rigid_body;
 use super::spatial::{Force, Motion};
 use crate::error::Error;
@@ -14,6 +15,10 @@ use nalgebra::Vector3;
 /// The joint forces (N m for revolute, N for prismatic joints) that give `robot` at `q` the
 /// velocity `qd` and acceleration `qdd` under the gravitational acceleration `gravity` (world
 /// frame, m/s^2, e.g. `(0, 0, -9.81)`): `tau = M(q) qdd + C(q, qd) qd + g(q)`.
+///
+/// Computed by the recursive Newton-Euler algorithm in link coordinates (Table 5.1 as
+/// written), which needs no world geometry; [`recursive_newton_euler`] is the same on a
+/// [`SpatialChain`].
 ///
 /// Fails with [`Error::JointCount`] when a vector has the wrong length and
 /// [`Error::MissingInertial`] when a moving link has no mass properties.
@@ -27,8 +32,9 @@ pub fn inverse_dynamics(
     check_joint_count(robot, "qd", qd)?;
     check_joint_count(robot, "qdd", qdd)?;
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
-    Ok(recursive_newton_euler(&chain, qd, qdd, gravity))
+    Ok(newton_euler_in_link_frames::<true>(
+        robot, q, qd, qdd, gravity,
+    ))
 }
 
 /// `C(q, qd) qd`: the Coriolis and centrifugal joint forces, quadratic in `qd`; the recursive
@@ -40,17 +46,18 @@ pub fn inverse_dynamics(
 pub fn coriolis_vector(robot: &Robot, q: &[f64], qd: &[f64]) -> Result<JointVector, Error> {
     check_joint_count(robot, "qd", qd)?;
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
-    Ok(recursive_newton_euler(
-        &chain,
+    Ok(newton_euler_in_link_frames::<false>(
+        robot,
+        q,
         qd,
-        &[0.0; MAX_JOINTS][..chain.dof()],
+        &[],
         Vector3::zeros(),
     ))
 }
 
-/// `M(q)` and `C(q, qd) qd` from one evaluation of the chain's geometry: what the
-/// kinetic-energy metric needs at each right-hand-side evaluation.
+/// `M(q)` and `C(q, qd) qd`: what the kinetic-energy metric needs at each right-hand-side
+/// evaluation; each as [`mass_matrix`](super::mass_matrix()) and [`coriolis_vector`] compute it
+/// (the Newton-Euler pass in link coordinates does not need the chain's world geometry).
 ///
 /// Errors as [`inverse_dynamics`].
 pub fn mass_matrix_and_coriolis(
@@ -60,14 +67,9 @@ pub fn mass_matrix_and_coriolis(
 ) -> Result<(JointMatrix, JointVector), Error> {
     check_joint_count(robot, "qd", qd)?;
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
-    let c = recursive_newton_euler(
-        &chain,
-        qd,
-        &[0.0; MAX_JOINTS][..chain.dof()],
-        Vector3::zeros(),
-    );
-    Ok((composite_rigid_body(&chain), c))
+    let m = SpatialChain::with(robot, q, composite_rigid_body);
+    let c = newton_euler_in_link_frames::<false>(robot, q, qd, &[], Vector3::zeros());
+    Ok((m, c))
 }
 
 /// `g(q) = dV/dq`, with `V(q) = -sum_k m_k gravity . c_k(q)` the potential energy: the joint
@@ -81,13 +83,12 @@ pub fn gravity_torques(
     gravity: Vector3<f64>,
 ) -> Result<JointVector, Error> {
     check_configuration(robot, q)?;
-    let chain = SpatialChain::at(robot, q);
     let zero = [0.0; MAX_JOINTS];
-    let n = chain.dof();
-    Ok(recursive_newton_euler(
-        &chain,
-        &zero[..n],
-        &zero[..n],
+    Ok(newton_euler_in_link_frames::<false>(
+        robot,
+        q,
+        &zero[..q.len()],
+        &[],
         gravity,
     ))
 }
@@ -120,24 +121,56 @@ pub fn recursive_newton_euler(
         qd.len() == n && qdd.len() == n,
         "recursive_newton_euler: lengths"
     );
-    let mut v = Motion::zero();
-    let mut a = Motion {
-        angular: Vector3::zeros(),
-        linear: -gravity,
-    };
+    let mut pass = NewtonEuler::new(gravity);
     let mut f = [Force::zero(); MAX_JOINTS];
     for i in 0..n {
-        let s = chain.axis[i];
-        let s_qd = s * qd[i];
-        a += s * qdd[i] + v.cross_motion(&s_qd);
-        v += s_qd;
-        f[i] = chain.body[i].net_force(&v, &a);
+        f[i] = pass.step(&chain.axis[i], &chain.body[i], qd[i], qdd[i]);
     }
-    let mut tau = JointVector::zeros(n);
+    transmitted_forces(&chain.axis[..n], &f[..n])
+}
+
+/// The forward pass of the recursive Newton-Euler algorithm (Table 5.1 in one fixed frame):
+/// the velocity and acceleration of the last link visited.
+struct NewtonEuler {
+    v: Motion,
+    a: Motion,
+}
+
+impl NewtonEuler {
+    /// At the base: `v_0 = 0` and `a_0 = -a_g = [0; -gravity]` (§5.3).
+    #[inline(always)]
+    fn new(gravity: Vector3<f64>) -> NewtonEuler {
+        NewtonEuler {
+            v: Motion::zero(),
+            a: Motion {
+                angular: Vector3::zeros(),
+                linear: -gravity,
+            },
+        }
+    }
+
+    /// The next link, moved by a joint with motion subspace `s` at `(qd, qdd)`:
+    /// `v_i = v_{i-1} + S_i qd_i` (eq. 5.7), `a_i = a_{i-1} + S_i qdd_i + v_{i-1} x S_i qd_i`
+    /// (eq. 5.8), and the link's net force `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9) by
+    /// [`RigidBody::net_force`](super::RigidBody::net_force).
+    #[inline(always)]
+    fn step(&mut self, s: &Motion, body: &super::RigidBody, qd: f64, qdd: f64) -> Force {
+        let s_qd = *s * qd;
+        self.a += *s * qdd + self.v.cross_motion(&s_qd);
+        self.v += s_qd;
+        body.net_force(&self.v, &self.a)
+    }
+}
+
+/// The backward pass: the force transmitted by joint `i`, `F_i = f_i + F_{i+1}` (eq. 5.10),
+/// and `tau_i = S_i^T F_i` (eq. 5.11), from the axes `S_i` and net link forces `f_i`.
+#[inline(always)]
+fn transmitted_forces(axis: &[Motion], f: &[Force]) -> JointVector {
+    let mut tau = JointVector::zeros(f.len());
     let mut transmitted = Force::zero();
-    for i in (0..n).rev() {
+    for i in (0..f.len()).rev() {
         transmitted += f[i];
-        tau[i] = chain.axis[i].dot(&transmitted);
+        tau[i] = axis[i].dot(&transmitted);
     }
     tau
 }

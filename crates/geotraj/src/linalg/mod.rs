@@ -7,6 +7,7 @@ pub mod dense_lu;
 pub mod joint_matrix;
 pub mod joint_vector;
 pub mod lu;
+pub(crate) mod sin_cos;
 
 pub use cholesky::{Cholesky, NotPositiveDefinite};
 pub use complex_lu::ComplexLu;
