@@ -419,7 +419,7 @@ pub fn geodesic_residual(
     qd: &[f64],
     qdd: &[f64],
 ) -> JointVector {
-    ResidualGeometry::new(robot, metric, q).residual(qd, qdd)
+    residual::residual_once(robot, metric, q, qd, qdd)
 }
 
 /// Acceleration and jerk of the geodesic through one state, and the tool's motion along it

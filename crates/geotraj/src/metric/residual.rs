@@ -70,29 +70,14 @@ impl<'a> ResidualGeometry<'a> {
     /// # Panics
     /// If `qd` or `qdd` do not have `q`'s length.
     pub fn residual(&self, qd: &[f64], qdd: &[f64]) -> JointVector {
-        let n = self.dof;
-        let mut r = JointVector::zeros(n);
-        if let Some(p) = &self.pose {
-            let mut acc = velocity_product(&p.frames, qd);
-            let (l, a) = p.jacobian.mul_vector(qdd);
-            acc.linear += l;
-            acc.angular += a;
-            r = weighted_jt(p.weights, &p.jacobian, &acc.linear, &acc.angular);
-        }
-        for t in &self.metric.terms {
-            if let MetricTerm::Joint(k) = &t.term {
-                for i in 0..n {
-                    r[i] += t.weight * k.weights[i] * qdd[i];
-                }
-            }
-        }
-        if let Some((w, chain)) = &self.kinetic {
-            r.accumulate(
-                *w,
-                &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()),
-            );
-        }
-        r
+        residual_of_parts(
+            self.metric,
+            self.dof,
+            self.pose.as_ref(),
+            self.kinetic.as_ref().map(|(w, chain)| (*w, chain)),
+            qd,
+            qdd,
+        )
     }
 
     /// `G(q)` (eq. 11) from the same geometry.
@@ -107,4 +92,57 @@ impl<'a> ResidualGeometry<'a> {
         }
         g
     }
+}
+
+/// The residual at one configuration for one velocity and acceleration, as
+/// [`ResidualGeometry::residual`]; without pose terms the links' bodies are built in place and
+/// used once (no frames kept, no copy of the chain).
+pub(super) fn residual_once(
+    robot: &Robot,
+    metric: &Metric,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) -> JointVector {
+    if metric.pose_weights().is_some() {
+        return ResidualGeometry::new(robot, metric, q).residual(qd, qdd);
+    }
+    let n = robot.dof();
+    match metric.kinetic_weight() {
+        Some(w) => SpatialChain::with(robot, q, |chain| {
+            residual_of_parts(metric, n, None, Some((w, chain)), qd, qdd)
+        }),
+        None => residual_of_parts(metric, n, None, None, qd, qdd),
+    }
+}
+
+/// `G qdd + b` from the parts of [`ResidualGeometry`] (see [`ResidualGeometry::residual`]).
+#[inline(always)]
+fn residual_of_parts(
+    metric: &Metric,
+    n: usize,
+    pose: Option<&PoseGeometry>,
+    kinetic: Option<(f64, &SpatialChain)>,
+    qd: &[f64],
+    qdd: &[f64],
+) -> JointVector {
+    let mut r = JointVector::zeros(n);
+    if let Some(p) = pose {
+        let mut acc = velocity_product(&p.frames, qd);
+        let (l, a) = p.jacobian.mul_vector(qdd);
+        acc.linear += l;
+        acc.angular += a;
+        r = weighted_jt(p.weights, &p.jacobian, &acc.linear, &acc.angular);
+    }
+    for t in &metric.terms {
+        if let MetricTerm::Joint(k) = &t.term {
+            for i in 0..n {
+                r[i] += t.weight * k.weights[i] * qdd[i];
+            }
+        }
+    }
+    if let Some((w, chain)) = kinetic {
+        r.accumulate(w, &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()));
+    }
+    r
 }
