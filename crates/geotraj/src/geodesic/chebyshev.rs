@@ -297,7 +297,7 @@ impl ChebyshevGrid {
             }
             let t = w / d;
             den += t;
-            num = num.add_scaled(t, v);
+            num.accumulate(t, v);
         }
         num.scaled(1.0 / den)
     }

@@ -67,13 +67,14 @@ impl ComplexLu {
             let inv = complex_recip((re[k][k], im[k][k]));
             inv_diag[k] = inv;
             let (pr, pi) = (re[k], im[k]);
-            for i in k + 1..n {
-                let f = complex_mul((re[i][k], im[i][k]), inv);
-                re[i][k] = f.0;
-                im[i][k] = f.1;
-                for j in k + 1..n {
-                    re[i][j] -= f.0 * pr[j] - f.1 * pi[j];
-                    im[i][j] -= f.0 * pi[j] + f.1 * pr[j];
+            for (ri, ii) in re[k + 1..n].iter_mut().zip(&mut im[k + 1..n]) {
+                let f = complex_mul((ri[k], ii[k]), inv);
+                ri[k] = f.0;
+                ii[k] = f.1;
+                let rows = ri[k + 1..n].iter_mut().zip(&mut ii[k + 1..n]);
+                for ((xr, xi), (yr, yi)) in rows.zip(pr[k + 1..n].iter().zip(&pi[k + 1..n])) {
+                    *xr -= f.0 * yr - f.1 * yi;
+                    *xi -= f.0 * yi + f.1 * yr;
                 }
             }
         }
