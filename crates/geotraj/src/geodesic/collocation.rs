@@ -15,10 +15,11 @@
 //! middle of the path, `dq'' - A dq' = da` ([`super::frozen_linearization`]). Without `A` this
 //! is Picard's iteration `Q'' = f(Q, Q')`, which contracts by about `|Gamma(v, .)| / pi` per
 //! step (0.2 to 0.3 on the Panda's kinetic move); with it, 0.05 to 0.08. Anderson mixing
-//! (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a little more off. `G^{-1}` is
-//! evaluated exactly on a coarse grid of degree [`METRIC_DEGREE`] along the path and
-//! interpolated to the nodes (it only preconditions: `G(q(s))` is as smooth as the path);
-//! it is evaluated again when the path has moved [`REFRESH_DISTANCE`] since.
+//! (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a little more off. `G` is evaluated
+//! exactly on a coarse grid of degree [`METRIC_DEGREE`] along the path, interpolated to the
+//! first grid's nodes and inverted there; a finer grid interpolates those inverses (`G` only
+//! preconditions, and `G(q(s))` is as smooth as the path). `G` is sampled again when the path
+//! has moved [`REFRESH_DISTANCE`] since.
 //!
 //! It starts at degree [`START_DEGREE`] on the joint-space line, iterates until the correction
 //! falls below the grid's own discretization error, then moves to the degree the decay of the
@@ -318,16 +319,16 @@ struct Stage<'a> {
     evaluations: usize,
 }
 
-/// When the path has moved this far (rad or m) since `G^{-1}` was sampled, it is sampled
+/// When the path has moved this far (rad or m) since `G` was sampled, it is sampled
 /// again (measured on the Panda: the first step from the joint line moves 0.14 rad, the later
 /// ones less than 0.01).
 const REFRESH_DISTANCE: f64 = 1e-2;
-/// The degree of the grid on which `G^{-1}` is evaluated exactly (interpolated in between).
+/// The degree of the grid on which `G` is evaluated exactly (interpolated in between).
 const METRIC_DEGREE: usize = 4;
 
 impl<'a> Stage<'a> {
-    /// The first stage on `grid` from node values `q`: samples `G^{-1}` and evaluates the
-    /// frozen coupling at the middle node.
+    /// The first stage on `grid` from node values `q`: samples `G`, inverts it at the nodes and
+    /// evaluates the frozen coupling at the middle node.
     fn first(
         robot: &'a Robot,
         metric: &'a Metric,
@@ -421,8 +422,8 @@ impl<'a> Stage<'a> {
     }
 
     /// The correction `dQ` at the interior nodes for the current `Q`, flattened into `out`,
-    /// and `|dQ|_inf`. Samples `G^{-1}` again first when the path has moved
-    /// [`REFRESH_DISTANCE`] since it was sampled.
+    /// and `|dQ|_inf`. Samples `G` again (and inverts it at the nodes) first when the path
+    /// has moved [`REFRESH_DISTANCE`] since it was sampled.
     fn correction(&mut self, out: &mut [f64]) -> Result<f64, Error> {
         let n = self.grid.degree();
         // Only G: the coupling evaluated on the joint line preconditions as well (measured:
