@@ -8,6 +8,11 @@
 //! with the reduction's tail folded in. fdlibm documents errors below 1 ulp; the tests compare
 //! with the platform's libm. Beyond [`REDUCTION_BOUND`] and for non-finite input this defers to
 //! [`f64::sin_cos`].
+//!
+//! The reduction constants and the kernel coefficients are fdlibm's, whose notice reads:
+//! "Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunSoft, a
+//! Sun Microsystems, Inc. business. Permission to use, copy, modify, and distribute this
+//! software is freely granted, provided that this notice is preserved."
 
 /// Largest `|x|` reduced here (larger values go to libm): small enough that `n pi/2`'s first
 /// part is exact (`n < 2^20`), and far beyond any joint angle.
