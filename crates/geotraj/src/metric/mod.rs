@@ -11,7 +11,7 @@ mod residual;
 pub use christoffel::{christoffel_symbols, metric_tensor_derivative, Christoffel};
 pub use joint::JointMetric;
 pub use pose::PoseMetric;
-pub use residual::ResidualGeometry;
+pub use residual::{geodesic_residual, ResidualGeometry};
 
 use crate::dynamics::{
     composite_rigid_body, recursive_newton_euler, recursive_newton_euler_derivative,
@@ -401,25 +401,6 @@ pub fn geodesic_acceleration(
             qd,
         ))
         .scaled(-1.0))
-}
-
-/// The covariant residual `G(q) qdd + b(q, qd)` of a path with velocity `qd` and acceleration
-/// `qdd` at `q`: zero exactly on a geodesic (eq. 5 multiplied by `G`). Computed without forming
-/// `G`: for the pose terms `J^T W (J qdd + Jdot qd)` (the tool's acceleration pulled back), for
-/// the joint terms `K qdd`, and for the kinetic term inverse dynamics without gravity
-/// `M qdd + C qd` by one Newton-Euler pass. It is what collocation drives to zero; for the
-/// kinetic metric it is the joint torque the motion would need. Allocates nothing.
-///
-/// # Panics
-/// If `q`, `qd` or `qdd` do not have `robot.dof()` entries.
-pub fn geodesic_residual(
-    robot: &Robot,
-    metric: &Metric,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-) -> JointVector {
-    residual::residual_once(robot, metric, q, qd, qdd)
 }
 
 /// Acceleration and jerk of the geodesic through one state, and the tool's motion along it

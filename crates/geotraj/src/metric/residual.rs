@@ -94,10 +94,19 @@ impl<'a> ResidualGeometry<'a> {
     }
 }
 
-/// The residual at one configuration for one velocity and acceleration, as
-/// [`ResidualGeometry::residual`]; without pose terms the links' bodies are built in place and
-/// used once (no frames kept, no copy of the chain).
-pub(super) fn residual_once(
+/// The covariant residual `G(q) qdd + b(q, qd)` of a path with velocity `qd` and acceleration
+/// `qdd` at `q`: zero exactly on a geodesic (eq. 5 multiplied by `G`). Computed without forming
+/// `G`: for the pose terms `J^T W (J qdd + Jdot qd)` (the tool's acceleration pulled back), for
+/// the joint terms `K qdd`, and for the kinetic term inverse dynamics without gravity
+/// `M qdd + C qd` by one Newton-Euler pass. It is what collocation drives to zero; for the
+/// kinetic metric it is the joint torque the motion would need. Allocates nothing.
+///
+/// Without pose terms the links' bodies are built in place and used once (no frames kept, no
+/// copy of the chain); with them this is [`ResidualGeometry::residual`] on a fresh geometry.
+///
+/// # Panics
+/// If `q`, `qd` or `qdd` do not have `robot.dof()` entries.
+pub fn geodesic_residual(
     robot: &Robot,
     metric: &Metric,
     q: &[f64],
