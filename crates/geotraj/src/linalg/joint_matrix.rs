@@ -156,3 +156,36 @@ impl std::fmt::Debug for JointMatrix {
             .finish()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A matrix with distinct entries, for sizes that take every lane width (4, 8, 12).
+    fn sample(n: usize) -> JointMatrix {
+        JointMatrix::from_fn(n, |i, j| {
+            (1 + i * n + j) as f64 * if (i + j) % 2 == 0 { 1.0 } else { -0.5 }
+        })
+    }
+
+    #[test]
+    fn transpose_mul_vector_and_accumulate_match_their_definitions() {
+        for n in [1, 3, 4, 5, 7, 8, 9, 12] {
+            let a = sample(n);
+            let b = a.transpose();
+            let x = JointVector::from_fn(n, |i| 0.25 * i as f64 - 1.0);
+            let got = a.transpose_mul_vector(&x);
+            let expected = b.mul_vector(&x);
+            assert_eq!(got.len(), n);
+            for i in 0..n {
+                assert!((got[i] - expected[i]).abs() < 1e-12, "n = {n}, row {i}");
+            }
+            let mut c = a;
+            c.accumulate(-2.0, &b);
+            assert_eq!(c, a.add_scaled(-2.0, &b), "n = {n}");
+            let mut y = x;
+            y.accumulate(3.0, &expected);
+            assert_eq!(y, x.add_scaled(3.0, &expected), "n = {n}");
+        }
+    }
+}
