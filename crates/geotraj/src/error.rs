@@ -388,6 +388,22 @@ pub enum Error {
         /// What stopped it.
         detail: String,
     },
+    /// The collocation solve of the boundary-value problem did not converge (it does not
+    /// contract, runs away, or needs a polynomial above the highest degree).
+    #[error(
+        "collocation did not converge: last correction {correction:.3e} rad after {iterations} \
+         iterations (tolerance {tolerance:.1e}){detail}"
+    )]
+    CollocationNoConvergence {
+        /// Iterations done, at all degrees.
+        iterations: usize,
+        /// The last correction `|dQ|_inf` (rad or m).
+        correction: f64,
+        /// The tolerance asked for.
+        tolerance: f64,
+        /// What stopped it.
+        detail: String,
+    },
     /// A trajectory sample outside a joint limit.
     #[error(
         "{kind} limit violated: joint {joint} ({name}) = {value} at t = {t} s (limit {limit})"

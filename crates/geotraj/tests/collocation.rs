@@ -228,8 +228,11 @@ fn collocation_that_does_not_contract_is_an_error_and_auto_falls_back_to_shootin
         &q1,
         &with_method(BoundaryValueMethod::Collocation),
     ) {
-        Err(Error::NoConvergence { detail, .. }) => {
-            assert!(detail.contains("collocation"), "{detail}")
+        Err(e @ Error::CollocationNoConvergence { .. }) => {
+            assert!(
+                e.to_string().starts_with("collocation did not converge"),
+                "{e}"
+            )
         }
         other => panic!("{other:?}"),
     }
@@ -241,7 +244,7 @@ fn collocation_that_does_not_contract_is_an_error_and_auto_falls_back_to_shootin
     assert!(
         matches!(
             g.report.collocation_failure,
-            Some(Error::NoConvergence { .. })
+            Some(Error::CollocationNoConvergence { .. })
         ),
         "{:?}",
         g.report.collocation_failure

@@ -26,7 +26,7 @@
 //! Chebyshev coefficients asks for, and stops when both the correction and the last
 //! coefficients are below the tolerance. It does not converge on every problem (long moves in
 //! strongly curved metrics, such as the pose metric in millimetres; near singularities): it then
-//! fails fast with [`Error::NoConvergence`], and [`super::solve_geodesic`] falls back to
+//! fails fast with [`Error::CollocationNoConvergence`], and [`super::solve_geodesic`] falls back to
 //! shooting.
 
 use super::chebyshev::ChebyshevGrid;
@@ -462,8 +462,9 @@ impl<'a> Stage<'a> {
         Ok(size)
     }
 
-    /// Iterates until the correction is below `target` (or, with `until_resolved`, until the
-    /// error it leaves is below the grid's own discretization error, the tail). A correction
+    /// Iterates until the correction is below `target` (or, with `until_resolved`, below a
+    /// tenth of the grid's own discretization error, the tail; measured: stopping earlier costs
+    /// the finer grid an iteration more than it saves). A correction
     /// whose square over the previous one (the error left after applying it, for linear
     /// convergence) is below `target` also ends it. `grace` iterations may pass before a
     /// slowly shrinking correction counts as divergence.
@@ -486,9 +487,9 @@ impl<'a> Stage<'a> {
             self.set_flat(&x);
             let size = self.correction(&mut f)?;
             let speed = self.v.iter().fold(0.0_f64, |m, v| m.max(v.max_abs()));
-            let fail = |detail: String| Error::NoConvergence {
+            let fail = |detail: String| Error::CollocationNoConvergence {
                 iterations: done + k + 1,
-                residual: size,
+                correction: size,
                 tolerance: options.tolerance,
                 detail,
             };
@@ -505,10 +506,7 @@ impl<'a> Stage<'a> {
             } else {
                 f64::INFINITY
             };
-            let resolved = until_resolved && {
-                let tail = self.grid.tail(&self.q);
-                size <= 0.1 * tail || left <= RESOLVED_FRACTION * tail
-            };
+            let resolved = until_resolved && size <= 0.1 * self.grid.tail(&self.q);
             if size <= target || resolved || left <= target {
                 // Take the last correction too: it is the cheapest accuracy there is.
                 for (a, b) in x.iter_mut().zip(&f) {
@@ -535,9 +533,9 @@ impl<'a> Stage<'a> {
             previous = size;
             anderson.advance(&mut x, &f);
         }
-        Err(Error::NoConvergence {
+        Err(Error::CollocationNoConvergence {
             iterations: done + options.max_iterations,
-            residual: previous,
+            correction: previous,
             tolerance: options.tolerance,
             detail: format!(
                 "; collocation at degree {} did not converge in {} iterations",
@@ -548,15 +546,11 @@ impl<'a> Stage<'a> {
     }
 }
 
-/// A stage counts as resolved, and the solve moves to a finer grid, when the error its last
-/// correction leaves is below this fraction of the grid's tail.
-const RESOLVED_FRACTION: f64 = 0.0;
-
 /// The grid of `degree`, as an error when it cannot be built.
 fn grid_of(degree: usize, tolerance: f64) -> Result<&'static ChebyshevGrid, Error> {
-    ChebyshevGrid::cached(degree).ok_or_else(|| Error::NoConvergence {
+    ChebyshevGrid::cached(degree).ok_or_else(|| Error::CollocationNoConvergence {
         iterations: 0,
-        residual: f64::INFINITY,
+        correction: f64::INFINITY,
         tolerance,
         detail: format!("; no collocation grid of degree {degree}"),
     })
@@ -598,7 +592,8 @@ fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
 /// module docs of `geodesic::collocation`).
 /// `speed_limit` bounds `|dq/ds|_inf` at the nodes (the runaway guard).
 ///
-/// Errors: [`Error::SingularMetric`] when `G` is singular at a node; [`Error::NoConvergence`]
+/// Errors: [`Error::SingularMetric`] when `G` is singular at a node;
+/// [`Error::CollocationNoConvergence`]
 /// when the iteration does not contract, does not reach the tolerance, or the geodesic is not
 /// resolved at `max_degree`.
 pub fn solve_by_collocation(
@@ -656,9 +651,9 @@ pub fn solve_by_collocation(
             continue;
         }
         if degree >= options.max_degree {
-            return Err(Error::NoConvergence {
+            return Err(Error::CollocationNoConvergence {
                 iterations,
-                residual: tail,
+                correction: level.correction,
                 tolerance: tol,
                 detail: format!(
                     "; the geodesic is not resolved by a polynomial of degree {degree} \
