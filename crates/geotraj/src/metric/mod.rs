@@ -352,11 +352,6 @@ impl<'a> MetricFactor<'a> {
     pub fn solve(&self, rhs: &JointVector) -> JointVector {
         solve_factored(self.l, rhs)
     }
-
-    /// `G^{-1}` (exactly symmetric).
-    pub fn inverse(&self) -> JointMatrix {
-        crate::linalg::cholesky::inverse_factored(self.l)
-    }
 }
 
 /// Solves `G x = rhs`, failing when `G` is singular by [`MetricFactor::new`]'s test.
