@@ -8,7 +8,7 @@
 //! (Trefethen, *Spectral Methods in MATLAB*, SIAM 2000, ch. 6; *Approximation Theory and
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
-use crate::linalg::complex_lu::{complex_mul, complex_recip, Complex};
+use crate::linalg::complex::{complex_mul, complex_recip, Complex};
 use crate::linalg::JointVector;
 use std::f64::consts::PI;
 use std::sync::OnceLock;

@@ -33,7 +33,7 @@ use super::chebyshev::ChebyshevGrid;
 use super::frozen_linearization::{velocity_coupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::{factor_in_place, inverse_factored, solve_factored};
-use crate::linalg::{JointMatrix, JointVector};
+use crate::linalg::{JointMatrix, JointVector, RealSchur};
 use crate::metric::{geodesic_residual, metric_tensor, Metric, MetricFactor};
 use crate::robot::Robot;
 
@@ -307,13 +307,16 @@ struct Stage<'a> {
     samples: MetricSamples,
     /// `G^{-1}` at every node.
     inverse: Vec<JointMatrix>,
-    /// The frozen velocity coupling `A`, and its solver on this grid.
-    coupling: JointMatrix,
+    /// The frozen velocity coupling `A` in real Schur form (`None` when that failed: the plain
+    /// preconditioner is used), and its solver on this grid.
+    coupling: Option<RealSchur>,
     frozen: Option<FrozenSolver>,
     v: Vec<JointVector>,
     a: Vec<JointVector>,
     da: Vec<JointVector>,
     dq: Vec<JointVector>,
+    /// Scratch of the frozen solve.
+    work: Vec<JointVector>,
     /// Distance moved (sum of corrections) since `G` was sampled.
     moved: f64,
     evaluations: usize,
@@ -342,7 +345,13 @@ impl<'a> Stage<'a> {
         let mut v = q.clone();
         grid.differentiate(&q, &mut v);
         let mid = n / 2;
-        let coupling = velocity_coupling(robot, metric, &inverse[mid], &q[mid], &v[mid]);
+        let coupling = RealSchur::new(&velocity_coupling(
+            robot,
+            metric,
+            &inverse[mid],
+            &q[mid],
+            &v[mid],
+        ));
         let evaluations = samples.evaluations() + robot.dof() + 2;
         let mut stage = Stage::with(robot, metric, threshold, grid, q, samples, coupling);
         stage.inverse = inverse;
@@ -376,7 +385,7 @@ impl<'a> Stage<'a> {
         grid: &'static ChebyshevGrid,
         q: Vec<JointVector>,
         samples: MetricSamples,
-        coupling: JointMatrix,
+        coupling: Option<RealSchur>,
     ) -> Stage<'a> {
         let n = grid.degree();
         let zero = JointVector::zeros(robot.dof());
@@ -388,12 +397,16 @@ impl<'a> Stage<'a> {
             q,
             samples,
             inverse: Vec::new(),
-            frozen: grid.drift().and_then(|op| FrozenSolver::new(op, coupling)),
+            frozen: grid
+                .drift()
+                .zip(coupling.as_ref())
+                .and_then(|(op, schur)| FrozenSolver::new(op, schur)),
             coupling,
             v: vec![zero; n + 1],
             a: vec![zero; n + 1],
             da: vec![zero; n - 1],
             dq: vec![zero; n - 1],
+            work: vec![zero; n - 1],
             moved: 0.0,
             evaluations: 0,
         }
@@ -449,7 +462,7 @@ impl<'a> Stage<'a> {
         }
         self.evaluations += n - 1;
         match &self.frozen {
-            Some(f) => f.solve(&self.da, &mut self.dq),
+            Some(f) => f.solve(&self.da, &mut self.work, &mut self.dq),
             None => self.grid.solve_interior(&self.da, &mut self.dq),
         }
         let dof = self.robot.dof();

@@ -14,8 +14,8 @@
 //! per solve), so it is left out.
 
 use super::chebyshev::{apply, DriftBlock, DriftOperator};
-use crate::linalg::complex_lu::Complex;
-use crate::linalg::{ComplexLu, DenseLu, JointMatrix, JointVector};
+use crate::linalg::real_schur::ShiftedBlocks;
+use crate::linalg::{JointMatrix, JointVector, RealSchur, MAX_JOINTS};
 use crate::metric::{Metric, ResidualGeometry};
 use crate::robot::Robot;
 
@@ -51,113 +51,104 @@ pub(super) fn velocity_coupling(
     coupling
 }
 
-/// The factored diagonal blocks of `Y - A Y T` for one `A`: `I - t A` for a real eigenvalue
-/// `t` of `T`, the complex `I - lambda A` for a pair (see [`DriftBlock`]).
+/// The frozen solve on one grid: `A = Q T_A Q^T` in real Schur form (computed once per path,
+/// [`RealSchur`]) and, per diagonal block of the grid's `T`, the inverted diagonal blocks of
+/// `I - t T_A` (a real eigenvalue `t`) or `I - lambda T_A` (a pair, see [`DriftBlock`]). With
+/// `W = Q^T Y` the sweep `Y - A Y T = R` becomes `W - T_A W T = Q^T R`, whose column systems
+/// are quasi-triangular: back substitution, no factorization per eigenvalue.
 pub(super) struct FrozenSolver {
     op: &'static DriftOperator,
-    /// `A^T`, whose rows combine into `A x` in a loop that vectorizes.
-    a_transpose: JointMatrix,
-    lus: Vec<BlockLu>,
-}
-
-/// One diagonal block of `T` with its factor.
-enum BlockLu {
-    /// Column `k`, `I - T[k][k] A`.
-    Real { k: usize, lu: DenseLu },
-    /// Columns `k` and `k + 1`, `I - lambda A`, and the pair's `p` and `w` ([`DriftBlock`]).
-    Pair {
-        k: usize,
-        p: [Complex; 2],
-        w: [Complex; 2],
-        lu: Box<ComplexLu>,
-    },
+    schur: RealSchur,
+    /// `T_A^T` and `Q^T`, whose rows combine into `T_A x` and `Q x` in loops that vectorize.
+    t_transpose: JointMatrix,
+    q_transpose: JointMatrix,
+    /// Per block of the grid's `T`, in order.
+    shifts: Vec<ShiftedBlocks>,
 }
 
 impl FrozenSolver {
-    /// Factors the blocks; `None` when one is singular.
-    pub(super) fn new(op: &'static DriftOperator, a: JointMatrix) -> Option<FrozenSolver> {
-        let n = a.dim();
+    /// The solver for the coupling `A = Q T_A Q^T` (`schur`) on the grid of `op`; `None` when
+    /// `I - lambda A` is singular for an eigenvalue `lambda` of the grid's operator.
+    pub(super) fn new(op: &'static DriftOperator, schur: &RealSchur) -> Option<FrozenSolver> {
         let m = op.u.len().isqrt();
-        let mut lus = Vec::with_capacity(op.blocks.len());
-        for block in &op.blocks {
-            let identity = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
-            lus.push(match *block {
-                DriftBlock::Real { k } => {
-                    let t = op.t[k * m + k];
-                    let mat = (0..n * n)
-                        .map(|e| identity(e / n, e % n) - t * a.get(e / n, e % n))
-                        .collect();
-                    BlockLu::Real {
-                        k,
-                        lu: DenseLu::new(mat, n)?,
-                    }
-                }
-                DriftBlock::Pair { k, lambda, p, w } => BlockLu::Pair {
-                    k,
-                    p,
-                    w,
-                    lu: Box::new(ComplexLu::from_fn(n, |i, j| {
-                        let x = a.get(i, j);
-                        (identity(i, j) - lambda.0 * x, -lambda.1 * x)
-                    })?),
-                },
-            });
-        }
+        let shifts = op
+            .blocks
+            .iter()
+            .map(|block| match *block {
+                DriftBlock::Real { k } => schur.shifted((op.t[k * m + k], 0.0)),
+                DriftBlock::Pair { lambda, .. } => schur.shifted(lambda),
+            })
+            .collect::<Option<Vec<_>>>()?;
         Some(FrozenSolver {
             op,
-            a_transpose: a.transpose(),
-            lus,
+            schur: schur.clone(),
+            t_transpose: schur.t().transpose(),
+            q_transpose: schur.q().transpose(),
+            shifts,
         })
     }
 
-    /// Solves `X (D^2)^T - A X D^T = G` (`g` and `out` hold one vector per interior node).
-    pub(super) fn solve(&self, g: &[JointVector], out: &mut [JointVector]) {
-        let n = self.a_transpose.dim();
+    /// Solves `X (D^2)^T - A X D^T = G` (`g` and `out` hold one vector per interior node;
+    /// `work` is scratch of the same length).
+    pub(super) fn solve(
+        &self,
+        g: &[JointVector],
+        work: &mut [JointVector],
+        out: &mut [JointVector],
+    ) {
         let m = g.len();
         let op = self.op;
-        let mut r = g.to_vec();
-        let mut y = g.to_vec();
-        apply(&op.ut_e, g, &mut r);
-        // The right-hand side of column `col`: R + A sum_{j < k} Y_j T[j][col].
-        let rhs = |y: &[JointVector], k: usize, col: usize| -> JointVector {
-            let mut s = JointVector::zeros(n);
-            for (j, yj) in y.iter().enumerate().take(k) {
-                s.accumulate(op.t[j * m + col], yj);
+        let q = self.schur.q();
+        // Columns of Q^T G E^T U.
+        apply(&op.ut_e, g, work);
+        for w in work.iter_mut() {
+            *w = q.transpose_mul_vector(w);
+        }
+        // Column `col` of W T_A T before column `k` is solved: T_A sum_{j < k} W_j T[j][col].
+        let coupled = |w: &[JointVector], k: usize, col: usize| -> JointVector {
+            let mut s = JointVector::zeros(w[0].len());
+            for (j, wj) in w.iter().enumerate().take(k) {
+                s.accumulate(op.t[j * m + col], wj);
             }
-            let mut v = self.a_transpose.transpose_mul_vector(&s);
-            v.accumulate(1.0, &r[col]);
-            v
+            self.t_transpose.transpose_mul_vector(&s)
         };
-        for block in &self.lus {
-            match block {
-                BlockLu::Real { k, lu } => {
-                    let k = *k;
-                    let mut v = rhs(&y, k, k);
-                    lu.solve_in_place(&mut v);
-                    y[k] = v;
+        for (block, shift) in op.blocks.iter().zip(&self.shifts) {
+            match *block {
+                DriftBlock::Real { k } => {
+                    let mut h = coupled(work, k, k);
+                    h.accumulate(1.0, &work[k]);
+                    self.schur.solve_shifted_real(shift, &mut h);
+                    work[k] = h;
                 }
-                BlockLu::Pair { k, p, w, lu } => {
-                    let k = *k;
-                    let (r0, r1) = (rhs(&y, k, k), rhs(&y, k, k + 1));
-                    // z = (I - lambda A)^{-1} (r0 p0 + r1 p1).
-                    let mut zr = [0.0; crate::linalg::MAX_JOINTS];
-                    let mut zi = [0.0; crate::linalg::MAX_JOINTS];
+                DriftBlock::Pair { k, p, w, .. } => {
+                    let mut h0 = coupled(work, k, k);
+                    h0.accumulate(1.0, &work[k]);
+                    let mut h1 = coupled(work, k, k + 1);
+                    h1.accumulate(1.0, &work[k + 1]);
+                    // z = (I - lambda T_A)^{-1} (h0 p0 + h1 p1).
+                    let n = h0.len();
+                    let mut zr = [0.0; MAX_JOINTS];
+                    let mut zi = [0.0; MAX_JOINTS];
                     for i in 0..n {
-                        zr[i] = r0[i] * p[0].0 + r1[i] * p[1].0;
-                        zi[i] = r0[i] * p[0].1 + r1[i] * p[1].1;
+                        zr[i] = h0[i] * p[0].0 + h1[i] * p[1].0;
+                        zi[i] = h0[i] * p[0].1 + h1[i] * p[1].1;
                     }
-                    lu.solve_in_place(&mut zr[..n], &mut zi[..n]);
-                    // Y_b = 2 Re(z w).
+                    self.schur.solve_shifted(shift, &mut zr[..n], &mut zi[..n]);
+                    // W_b = 2 Re(z w).
                     for (c, wc) in w.iter().enumerate() {
-                        let yc = &mut y[k + c];
+                        let y = &mut work[k + c];
                         for i in 0..n {
-                            yc[i] = 2.0 * (zr[i] * wc.0 - zi[i] * wc.1);
+                            y[i] = 2.0 * (zr[i] * wc.0 - zi[i] * wc.1);
                         }
                     }
                 }
             }
         }
-        apply(&op.u, &y, out);
+        // X = Q W U^T.
+        apply(&op.u, work, out);
+        for x in out.iter_mut() {
+            *x = self.q_transpose.transpose_mul_vector(x);
+        }
     }
 }
 
@@ -193,9 +184,10 @@ mod tests {
                 .map(|k| JointVector::from_fn(n, |i| ((k * 3 + i) as f64).sin()))
                 .collect();
             let mut x = g.clone();
-            FrozenSolver::new(grid.drift().unwrap(), a)
+            let mut work = g.clone();
+            FrozenSolver::new(grid.drift().unwrap(), &RealSchur::new(&a).unwrap())
                 .unwrap()
-                .solve(&g, &mut x);
+                .solve(&g, &mut work, &mut x);
             for (lhs, gi) in operator(grid, &a, &x).iter().zip(&g) {
                 assert!(
                     lhs.sub(gi).max_abs() < 1e-10,
