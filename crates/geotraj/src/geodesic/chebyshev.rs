@@ -342,15 +342,52 @@ impl ChebyshevGrid {
     }
 }
 
-/// `out_i = sum_j a_ij values_j` with `a` row-major `out.len() x values.len()`.
+/// `out_i = sum_j a_ij values_j` with `a` row-major `out.len() x values.len()`: a small
+/// matrix product, two rows at a time (each `values_j` loaded once for both) in lanes of 4,
+/// 8 or 12 as the vectors' length needs.
 pub(crate) fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
+    match values.first().map_or(0, |v| v.len()) {
+        0..=4 => apply_lanes::<4>(a, values, out),
+        5..=8 => apply_lanes::<8>(a, values, out),
+        _ => apply_lanes::<{ crate::linalg::MAX_JOINTS }>(a, values, out),
+    }
+}
+
+#[inline(always)]
+fn apply_lanes<const W: usize>(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
     let cols = values.len();
-    for (row, o) in a.chunks_exact(cols).zip(out.iter_mut()) {
-        let mut acc = JointVector::zeros(values[0].len());
-        for (aij, v) in row.iter().zip(values) {
-            acc.accumulate(*aij, v);
+    if cols == 0 {
+        return;
+    }
+    let len = values[0].len();
+    let mut rows = a.chunks_exact(cols).zip(out.iter_mut());
+    loop {
+        let Some((r0, o0)) = rows.next() else { return };
+        let mut acc0 = [0.0; W];
+        match rows.next() {
+            Some((r1, o1)) => {
+                let mut acc1 = [0.0; W];
+                for ((x0, x1), v) in r0.iter().zip(r1).zip(values) {
+                    let v = v.lanes();
+                    for l in 0..W {
+                        acc0[l] += x0 * v[l];
+                        acc1[l] += x1 * v[l];
+                    }
+                }
+                *o0 = JointVector::from_lanes(len, &acc0);
+                *o1 = JointVector::from_lanes(len, &acc1);
+            }
+            None => {
+                for (x0, v) in r0.iter().zip(values) {
+                    let v = v.lanes();
+                    for l in 0..W {
+                        acc0[l] += x0 * v[l];
+                    }
+                }
+                *o0 = JointVector::from_lanes(len, &acc0);
+                return;
+            }
         }
-        *o = acc;
     }
 }
 
@@ -547,6 +584,26 @@ mod tests {
             .map(|(w, s)| w * s.exp())
             .sum();
         assert!((exp - (1f64.exp() - 1.0)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn apply_is_the_matrix_product_for_every_length_and_row_count() {
+        for len in 1..=crate::linalg::MAX_JOINTS {
+            for (rows, cols) in [(1, 1), (2, 3), (5, 4), (7, 7), (21, 21)] {
+                let a: Vec<f64> = (0..rows * cols).map(|k| (k as f64 * 0.37).sin()).collect();
+                let values: Vec<JointVector> = (0..cols)
+                    .map(|j| JointVector::from_fn(len, |i| ((i * 5 + j) as f64).cos()))
+                    .collect();
+                let mut out = vec![JointVector::zeros(len); rows];
+                apply(&a, &values, &mut out);
+                for (r, o) in out.iter().enumerate() {
+                    for i in 0..len {
+                        let expected: f64 = (0..cols).map(|j| a[r * cols + j] * values[j][i]).sum();
+                        assert!((o[i] - expected).abs() < 1e-14, "len {len}, {rows}x{cols}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

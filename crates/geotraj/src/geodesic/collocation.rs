@@ -288,7 +288,8 @@ fn interpolate_matrices(
     for &s in to.nodes() {
         from.interpolation_weights(s, &mut weights);
         let mut m = JointMatrix::zeros(values[0].dim());
-        for (w, v) in weights.iter().zip(values) {
+        // Nested grids share nodes, where one weight is 1 and the others 0.
+        for (w, v) in weights.iter().zip(values).filter(|(w, _)| **w != 0.0) {
             m.accumulate(*w, v);
         }
         out.push(m);

@@ -86,6 +86,22 @@ impl JointVector {
         axpy_lanes(&mut self.data, k, x, self.len);
     }
 
+    /// All `MAX_JOINTS` lanes (entries past `len` are zero).
+    #[inline(always)]
+    pub(crate) fn lanes(&self) -> &[f64; MAX_JOINTS] {
+        &self.data
+    }
+
+    /// The vector of length `len` whose first `W >= len` lanes are `lanes` (those past `len`
+    /// must be zero).
+    #[inline(always)]
+    pub(crate) fn from_lanes<const W: usize>(len: usize, lanes: &[f64; W]) -> Self {
+        debug_assert!(len <= W && lanes[len..].iter().all(|x| *x == 0.0));
+        let mut v = JointVector::zeros(len);
+        v.data[..W].copy_from_slice(lanes);
+        v
+    }
+
     /// Dot product.
     pub fn dot(&self, other: &JointVector) -> f64 {
         self.iter().zip(other.iter()).map(|(a, b)| a * b).sum()

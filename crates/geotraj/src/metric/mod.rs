@@ -283,7 +283,18 @@ fn pose_bias(metric: &Metric, frames: &ChainFrames, qd: &[f64]) -> Option<Spatia
 /// # Panics
 /// If `q.len() != robot.dof()`.
 pub fn metric_tensor(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
-    ResidualGeometry::new(robot, metric, q).metric_tensor()
+    if metric.pose_weights().is_some() {
+        return ResidualGeometry::new(robot, metric, q).metric_tensor();
+    }
+    // Without pose terms no frames are kept: the links' bodies are built in place for CRBA.
+    let mut g = JointMatrix::zeros(robot.dof());
+    metric.add_joint_terms(&mut g);
+    if let Some(w) = metric.kinetic_weight() {
+        let m =
+            crate::dynamics::SpatialChain::with(robot, q, crate::dynamics::composite_rigid_body);
+        g.accumulate(w, &m);
+    }
+    g
 }
 
 /// `G(q)` and `b(q, qd)`; for the pose term `b = J^T W Jdot qd` (design.md section 3), for the
