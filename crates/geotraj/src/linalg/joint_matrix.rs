@@ -96,7 +96,7 @@ impl JointMatrix {
 
     /// `self^T * x`, as the combination `sum_i x_i row_i` of the rows: a fixed trip count per
     /// row that vectorizes (for a symmetric matrix, `self * x`).
-    #[inline]
+    #[inline(always)]
     pub fn transpose_mul_vector(&self, x: &JointVector) -> JointVector {
         let mut out = JointVector::zeros(self.n);
         for (row, xi) in self.data[..self.n].iter().zip(x.iter()) {
@@ -112,7 +112,7 @@ impl JointMatrix {
 
     /// `self += k * other` over the first `n` rows, each in chunks of four lanes that
     /// vectorize (entries outside the `n x n` block are zero in every matrix).
-    #[inline]
+    #[inline(always)]
     pub fn accumulate(&mut self, k: f64, other: &JointMatrix) {
         debug_assert_eq!(self.n, other.n);
         let n = self.n;

@@ -73,7 +73,7 @@ impl JointVector {
     /// `self += k * x` in chunks of four lanes: entries past `len` are zero in every vector, so
     /// this equals the update of the first `len` entries, in chunks that vectorize (the
     /// collocation's matrix products).
-    #[inline]
+    #[inline(always)]
     pub fn accumulate(&mut self, k: f64, x: &JointVector) {
         debug_assert_eq!(self.len, x.len);
         axpy_lanes(&mut self.data, k, &x.data, self.len);
@@ -81,7 +81,7 @@ impl JointVector {
 
     /// `self += k * x` in chunks of four lanes, from a full-width row (entries past `len` must
     /// be zero).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn accumulate_slice(&mut self, k: f64, x: &[f64; MAX_JOINTS]) {
         axpy_lanes(&mut self.data, k, x, self.len);
     }
