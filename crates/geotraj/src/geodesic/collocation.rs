@@ -32,7 +32,8 @@
 use super::chebyshev::ChebyshevGrid;
 use super::frozen_linearization::{velocity_coupling, FrozenSolver};
 use crate::error::Error;
-use crate::linalg::cholesky::{factor_in_place, inverse_factored, solve_factored};
+use crate::linalg::cholesky::{inverse_factored, solve_factored};
+use crate::linalg::spd_inverse::spd_inverse;
 use crate::linalg::{JointMatrix, JointVector, RealSchur};
 use crate::metric::{geodesic_residual, metric_tensor, Metric, MetricFactor};
 use crate::robot::Robot;
@@ -261,12 +262,16 @@ impl MetricSamples {
             for (w, gj) in weights.iter().zip(&self.g) {
                 g.accumulate(*w, gj);
             }
-            if factor_in_place(&mut g).is_err() {
-                g = metric_tensor(robot, metric, &q[i]);
-                MetricFactor::new(&mut g, threshold)
-                    .map_err(|e| singular_at(s, &q[i], e.reciprocal_condition, threshold))?;
-            }
-            out.push(inverse_factored(&g));
+            let inverse = match spd_inverse(&g) {
+                Ok(inverse) => inverse,
+                Err(_) => {
+                    let mut g = metric_tensor(robot, metric, &q[i]);
+                    MetricFactor::new(&mut g, threshold)
+                        .map_err(|e| singular_at(s, &q[i], e.reciprocal_condition, threshold))?;
+                    inverse_factored(&g)
+                }
+            };
+            out.push(inverse);
         }
         Ok(out)
     }

@@ -8,6 +8,7 @@ pub mod joint_vector;
 pub mod lu;
 pub mod real_schur;
 pub(crate) mod sin_cos;
+pub mod spd_inverse;
 
 pub use cholesky::{Cholesky, NotPositiveDefinite};
 pub use joint_matrix::JointMatrix;

@@ -1,0 +1,90 @@
+//! The inverse of a symmetric positive definite joint-space matrix by Gauss-Jordan
+//! elimination in place, without pivoting: the collocation preconditioner's `G^{-1}` at
+//! every node.
+//!
+//! For a symmetric positive definite `A` the pivot at step `k` is the leading entry of a Schur
+//! complement of `A`, hence positive, and elimination without pivoting is stable (Higham,
+//! *Accuracy and Stability of Numerical Algorithms*, 2nd ed., §9.3 for Gaussian elimination,
+//! §14.4 for Gauss-Jordan). It costs `n^3` multiplications in `n (n - 1)` row updates of fixed
+//! width, which vectorize: about half the instructions of a Cholesky factor and its inverse.
+
+use super::cholesky::NotPositiveDefinite;
+use super::joint_matrix::JointMatrix;
+use super::joint_vector::axpy_lanes;
+
+/// `A^{-1}` for a symmetric positive definite `a`; fails with the step whose pivot is not
+/// positive and finite (then `a` is not positive definite, or numerically singular). The
+/// result is symmetric to rounding, not exactly.
+pub fn spd_inverse(a: &JointMatrix) -> Result<JointMatrix, NotPositiveDefinite> {
+    let n = a.dim();
+    let mut m = *a;
+    let rows = m.rows_mut();
+    for k in 0..n {
+        let p = rows[k][k];
+        if !(p > 0.0 && p.is_finite()) {
+            return Err(NotPositiveDefinite { pivot: k, value: p });
+        }
+        // Row k becomes (row k with a 1 at k) / p; every other row i loses a_ik of it.
+        let r = 1.0 / p;
+        rows[k][k] = 1.0;
+        for x in rows[k][..n].iter_mut() {
+            *x *= r;
+        }
+        let pivot_row = rows[k];
+        for (i, row) in rows.iter_mut().enumerate() {
+            if i != k {
+                let f = row[k];
+                row[k] = 0.0;
+                axpy_lanes(row, -f, &pivot_row, n);
+            }
+        }
+    }
+    Ok(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+
+    #[test]
+    fn seeded_random_spd_matrices_are_inverted() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        for case in 0..300 {
+            let n = 1 + case % crate::linalg::MAX_JOINTS;
+            // A = B B^T + 0.1 I, scaled over eight orders of magnitude.
+            let b = JointMatrix::from_fn(n, |_, _| rng.random_range(-1.0..1.0));
+            let scale = 10f64.powi(rng.random_range(-4..=4));
+            let a = JointMatrix::from_fn(n, |i, j| {
+                let bbt: f64 = (0..n).map(|k| b.get(i, k) * b.get(j, k)).sum();
+                scale * (bbt + if i == j { 0.1 } else { 0.0 })
+            });
+            let inv = spd_inverse(&a).unwrap();
+            for i in 0..n {
+                for j in 0..n {
+                    let p: f64 = (0..n).map(|k| a.get(i, k) * inv.get(k, j)).sum();
+                    let id = if i == j { 1.0 } else { 0.0 };
+                    assert!(
+                        (p - id).abs() < 1e-11,
+                        "case {case}: (A A^-1)[{i}][{j}] = {p}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn indefinite_and_non_finite_matrices_are_refused() {
+        let indefinite = JointMatrix::from_fn(2, |i, j| if i == j { 1.0 } else { 2.0 });
+        assert_eq!(spd_inverse(&indefinite).unwrap_err().pivot, 1);
+        let nan = JointMatrix::from_fn(3, |i, j| {
+            if i == 2 && j == 2 {
+                f64::NAN
+            } else {
+                (i == j) as u8 as f64
+            }
+        });
+        assert_eq!(spd_inverse(&nan).unwrap_err().pivot, 2);
+        assert!(spd_inverse(&JointMatrix::zeros(2)).is_err());
+    }
+}
