@@ -8,10 +8,15 @@
 //! plain collocation iteration drops it and contracts by about `|A| / pi` per step (0.2 to 0.3
 //! measured on the Panda's kinetic move); with `A` frozen at the middle of the path it
 //! contracts by 0.05 to 0.08. `A` enters exactly through the Schur form of the grid's
-//! first-derivative operator ([`super::chebyshev::DriftOperator`]). The position term
+//! first-derivative operator ([`super::chebyshev::DriftOperator`]) and the real Schur form of
+//! `A` itself ([`RealSchur`], one per path, shared by every grid). The position term
 //! `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it saved two
 //! iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions
-//! per solve), so it is left out.
+//! per solve), so it is left out. Frozen at the middle too and swept once or twice per step
+//! (measured again in the fourth session), it lowered the degree-10 contraction from about
+//! 0.05 to 0.03 but not the iteration count, and left the degree-20 contraction (0.026) as it
+//! was: what limits the fine grid is neither `B` there nor the accuracy of `G^{-1}` (exact `G`
+//! at every degree-10 node changed nothing either).
 
 use super::chebyshev::{apply, DriftBlock, DriftOperator};
 use crate::linalg::real_schur::ShiftedBlocks;
