@@ -203,6 +203,8 @@ fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<JointVector> {
 struct MetricSamples {
     grid: &'static ChebyshevGrid,
     g: Vec<JointMatrix>,
+    /// Metric evaluations these samples and those they were refreshed from took.
+    evaluations: usize,
 }
 
 /// [`Error::SingularMetric`] at `s` and `q`.
@@ -225,21 +227,37 @@ impl MetricSamples {
         threshold: f64,
         grid: &'static ChebyshevGrid,
         q: &[JointVector],
+        previous: Option<&MetricSamples>,
     ) -> Result<MetricSamples, Error> {
         let coarse = match ChebyshevGrid::cached(METRIC_DEGREE) {
             Some(c) if c.degree() < grid.degree() => c,
             _ => grid,
         };
         let mut g = Vec::with_capacity(coarse.nodes().len());
-        for &s in coarse.nodes() {
+        let last = coarse.degree();
+        let mut fresh = 0;
+        for (k, &s) in coarse.nodes().iter().enumerate() {
+            // The ends of the path never move: their samples are kept.
+            if let Some(p) = previous.filter(|p| std::ptr::eq(p.grid, coarse)) {
+                if k == 0 || k == last {
+                    g.push(p.g[k]);
+                    continue;
+                }
+            }
             let qs = grid.interpolate(q, s);
             let gs = metric_tensor(robot, metric, &qs);
+            fresh += 1;
             let mut l = gs;
             MetricFactor::new(&mut l, threshold)
                 .map_err(|e| singular_at(s, &qs, e.reciprocal_condition, threshold))?;
             g.push(gs);
         }
-        Ok(MetricSamples { grid: coarse, g })
+        let evaluations = previous.map_or(0, |p| p.evaluations) + fresh;
+        Ok(MetricSamples {
+            grid: coarse,
+            g,
+            evaluations,
+        })
     }
 
     /// `G^{-1}` at every node of `grid` (node values `q`), from `G` interpolated there; where
@@ -274,11 +292,6 @@ impl MetricSamples {
             out.push(inverse);
         }
         Ok(out)
-    }
-
-    /// How many metric evaluations the samples took.
-    fn evaluations(&self) -> usize {
-        self.g.len()
     }
 }
 
@@ -345,7 +358,7 @@ impl<'a> Stage<'a> {
         grid: &'static ChebyshevGrid,
         q: Vec<JointVector>,
     ) -> Result<Stage<'a>, Error> {
-        let samples = MetricSamples::along(robot, metric, threshold, grid, &q)?;
+        let samples = MetricSamples::along(robot, metric, threshold, grid, &q, None)?;
         let inverse = samples.inverse_at_nodes(robot, metric, threshold, grid, &q)?;
         let n = grid.degree();
         let mut v = q.clone();
@@ -358,7 +371,7 @@ impl<'a> Stage<'a> {
             &q[mid],
             &v[mid],
         ));
-        let evaluations = samples.evaluations() + robot.dof() + 2;
+        let evaluations = samples.evaluations + robot.dof() + 2;
         let mut stage = Stage::with(robot, metric, threshold, grid, q, samples, coupling);
         stage.inverse = inverse;
         stage.evaluations = evaluations;
@@ -449,9 +462,16 @@ impl<'a> Stage<'a> {
         // the same 11 iterations on the Panda's move, 9 evaluations fewer).
         if self.moved > REFRESH_DISTANCE {
             self.moved = 0.0;
-            self.samples =
-                MetricSamples::along(self.robot, self.metric, self.threshold, self.grid, &self.q)?;
-            self.evaluations += self.samples.evaluations();
+            let before = self.samples.evaluations;
+            self.samples = MetricSamples::along(
+                self.robot,
+                self.metric,
+                self.threshold,
+                self.grid,
+                &self.q,
+                Some(&self.samples),
+            )?;
+            self.evaluations += self.samples.evaluations - before;
             self.inverse = self.samples.inverse_at_nodes(
                 self.robot,
                 self.metric,
