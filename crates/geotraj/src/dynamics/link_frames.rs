@@ -7,25 +7,30 @@
 
 use super::spatial::{Force, Motion};
 use super::spatial_inertia::RigidBody;
+use crate::linalg::sin_cos::sin_cos;
 use crate::linalg::{JointVector, MAX_JOINTS};
-use crate::robot::Robot;
-use nalgebra::{Matrix3, Vector3};
+use crate::robot::{JointStep, Robot};
+use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// `tau = M(q) qdd + C(q, qd) qd + g(q)` of `robot` under the gravitational acceleration
 /// `gravity` (world frame), with `qdd = 0` unless `ACCELERATION` (then `qdd` is not read).
 ///
-/// Link `i`'s pose in its parent's frame is `(R_i, p_i)` ([`crate::robot::JointStep`]'s
-/// `relative`), so that a motion vector `[w; v]` of the parent (about its origin, its axes)
-/// is `^iX_{lambda(i)} [w; v] = [R_i^T w; R_i^T (v + w x p_i)]` in link `i` (eq. 2.24 with
-/// `E = R_i^T`, `r = p_i`), and a force `[n; f]` of link `i` is
-/// `^{lambda(i)}X_i^* [n; f] = [R_i n + p_i x R_i f; R_i f]` in its parent (eq. 2.25).
+/// Link `i`'s pose in its parent's frame is the joint origin `(R_o, p_o)` followed by the
+/// joint's motion `(R_q, p_q)` ([`crate::robot::JointStep`]). A motion vector `[w; v]` of the
+/// parent (about its origin, its axes) is `^iX_{lambda(i)} [w; v] = [R^T w; R^T (v + w x p)]`
+/// in a frame at `(R, p)` (eq. 2.24 with `E = R^T`, `r = p`), and a force `[n; f]` of the
+/// frame is `^{lambda(i)}X_i^* [n; f] = [R n + p x R f; R f]` in its parent (eq. 2.25).
+/// Both are applied in two stages, origin then motion: `R_o` is mostly the identity or a
+/// rotation about a coordinate axis (the placement skips its zero entries), and a
+/// revolute joint about `z` moves by `R_q = RotZ(q)`, `p_q = 0`, which mixes two coordinates.
 ///
 /// Forward pass with `v_0 = 0` and `a_0 = [0; -R_0^T gravity]` in the base frame (§5.3):
 /// `v_i = ^iX v_{i-1} + S_i qd_i`, `a_i = ^iX a_{i-1} + S_i qdd_i + v_i x S_i qd_i` (eqs. 5.7,
 /// 5.8) and `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9) by [`RigidBody::net_force`] with the
 /// link's constant centre of mass and central inertia. Backward pass:
-/// `tau_i = S_i^T F_i` and `F_{lambda(i)} += ^{lambda(i)}X_i^* F_i` (eqs. 5.10, 5.11).
-/// No allocation.
+/// `tau_i = S_i^T F_i` and `F_{lambda(i)} += ^{lambda(i)}X_i^* F_i` (eqs. 5.10, 5.11), where a
+/// joint about `z` has `S_i = [e_z; 0]` (Table 4.1), so `tau_i = n_z` and
+/// `v x S qd = [w x e_z; v x e_z] qd`. No allocation.
 ///
 /// # Panics
 /// If `q` or `qd` (or `qdd`, with `ACCELERATION`) does not have `robot.dof()` values.
@@ -48,29 +53,60 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
         angular: Vector3::zeros(),
         linear: robot.base().rotation.matrix().tr_mul(&-gravity),
     };
-    let mut pose = [(Matrix3::zeros(), Vector3::zeros()); MAX_JOINTS];
+    // `(sin q_i, cos q_i)` of the joints about `z`, for the backward pass.
+    let mut turn = [(0.0, 1.0); MAX_JOINTS];
     let mut f = [Force::zero(); MAX_JOINTS];
     for i in 0..n {
         let step = &steps[i];
-        let (r, p) = step.relative(q[i]);
-        let (vp, ap) = (to_child(&r, &p, &v), to_child(&r, &p, &a));
+        let p = step.origin.translation();
+        // Into the joint frame (the child's frame at q = 0): `^jX_{lambda(i)}`.
+        let [w, lin, w_dot, lin_dot] = step.origin.rotate_inverse([
+            v.angular,
+            v.linear + v.angular.cross(p),
+            a.angular,
+            a.linear + a.angular.cross(p),
+        ]);
+        let qd_i = qd[i];
         let qdd_i = if ACCELERATION { qdd[i] } else { 0.0 };
         if step.about_z && step.revolute() {
-            // S = [e_z; 0]: v_i = vp + e_z qd, and vp x S qd = [w x e_z; v x e_z] qd.
-            let qd = qd[i];
-            v = vp;
-            v.angular.z += qd;
-            a = ap
-                + Motion {
-                    angular: Vector3::new(vp.angular.y * qd, -vp.angular.x * qd, 0.0),
-                    linear: Vector3::new(vp.linear.y * qd, -vp.linear.x * qd, 0.0),
-                };
-            if ACCELERATION {
-                a.angular.z += qdd_i;
-            }
+            // Through RotZ(q): `R_q^T u = (c u_x + s u_y, c u_y - s u_x, u_z)`.
+            let (s, c) = sin_cos(q[i]);
+            turn[i] = (s, c);
+            let [w, lin, w_dot, lin_dot] = [w, lin, w_dot, lin_dot]
+                .map(|u| Vector3::new(c * u.x + s * u.y, c * u.y - s * u.x, u.z));
+            // S = [e_z; 0]: v_i = v + e_z qd, and v x S qd = [w x e_z; lin x e_z] qd.
+            v = Motion {
+                angular: Vector3::new(w.x, w.y, w.z + qd_i),
+                linear: lin,
+            };
+            a = Motion {
+                angular: Vector3::new(w_dot.x + w.y * qd_i, w_dot.y - w.x * qd_i, w_dot.z + qdd_i),
+                linear: Vector3::new(
+                    lin_dot.x + lin.y * qd_i,
+                    lin_dot.y - lin.x * qd_i,
+                    lin_dot.z,
+                ),
+            };
         } else {
+            let (r, t) = joint_motion(step, q[i]);
+            let vp = to_child(
+                &r,
+                &t,
+                &Motion {
+                    angular: w,
+                    linear: lin,
+                },
+            );
+            let ap = to_child(
+                &r,
+                &t,
+                &Motion {
+                    angular: w_dot,
+                    linear: lin_dot,
+                },
+            );
             let s = subspace(step.revolute(), &step.axis.into_inner());
-            let s_qd = s * qd[i];
+            let s_qd = s * qd_i;
             a = ap + vp.cross_motion(&s_qd);
             if ACCELERATION {
                 a += s * qdd_i;
@@ -84,22 +120,51 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
             central: body.inertia,
         };
         f[i] = body.net_force(&v, &a);
-        pose[i] = (r, p);
     }
     let mut tau = JointVector::zeros(n);
     let mut transmitted = Force::zero();
     for i in (0..n).rev() {
         transmitted += f[i];
         let step = &steps[i];
-        tau[i] = if step.about_z && step.revolute() {
-            transmitted.moment.z
+        // Back through the joint's motion, into the joint frame.
+        let (moment, force) = if step.about_z && step.revolute() {
+            tau[i] = transmitted.moment.z;
+            // `R_q u = (c u_x - s u_y, s u_x + c u_y, u_z)`.
+            let (s, c) = turn[i];
+            let [moment, force] = [transmitted.moment, transmitted.force]
+                .map(|u| Vector3::new(c * u.x - s * u.y, s * u.x + c * u.y, u.z));
+            (moment, force)
         } else {
-            subspace(step.revolute(), &step.axis.into_inner()).dot(&transmitted)
+            tau[i] = subspace(step.revolute(), &step.axis.into_inner()).dot(&transmitted);
+            let (r, t) = joint_motion(step, q[i]);
+            let f = to_parent(&r, &t, &transmitted);
+            (f.moment, f.force)
         };
-        let (r, p) = &pose[i];
-        transmitted = to_parent(r, p, &transmitted);
+        if i == 0 {
+            break;
+        }
+        // Through the joint origin, into the parent: `^{lambda(i)}X_j^*`.
+        let [moment, force] = step.origin.rotate([moment, force]);
+        transmitted = Force {
+            moment: moment + step.origin.translation().cross(&force),
+            force,
+        };
     }
     tau
+}
+
+/// The motion of a joint at `q` as the pose `(R_q, p_q)` of its child link in the joint
+/// frame: `(Rot(axis, q), 0)` (revolute) or `(1, axis q)` (prismatic).
+#[inline(always)]
+fn joint_motion(step: &JointStep, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
+    if step.revolute() {
+        (
+            *Rotation3::from_axis_angle(&step.axis, q).matrix(),
+            Vector3::zeros(),
+        )
+    } else {
+        (Matrix3::identity(), step.axis.into_inner() * q)
+    }
 }
 
 /// The motion subspace of a joint in its child link's frame (Table 4.1): `[axis; 0]`

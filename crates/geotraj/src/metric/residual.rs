@@ -4,7 +4,9 @@
 //! linearization.
 
 use super::{weighted_jt, Metric, MetricTerm, PoseWeights};
-use crate::dynamics::{composite_rigid_body, recursive_newton_euler, SpatialChain};
+use crate::dynamics::{
+    composite_rigid_body, newton_euler_in_link_frames, recursive_newton_euler, SpatialChain,
+};
 use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames, Jacobian};
 use crate::linalg::{JointMatrix, JointVector};
 use crate::robot::Robot;
@@ -101,8 +103,9 @@ impl<'a> ResidualGeometry<'a> {
 /// `M qdd + C qd` by one Newton-Euler pass. It is what collocation drives to zero; for the
 /// kinetic metric it is the joint torque the motion would need. Allocates nothing.
 ///
-/// Without pose terms the links' bodies are built in place and used once (no frames kept, no
-/// copy of the chain); with them this is [`ResidualGeometry::residual`] on a fresh geometry.
+/// Without pose terms the kinetic term is the Newton-Euler recursion in link coordinates
+/// (Featherstone 2008, Table 5.1 as written), which needs no world poses; with them this is
+/// [`ResidualGeometry::residual`] on a fresh geometry.
 ///
 /// # Panics
 /// If `q`, `qd` or `qdd` do not have `robot.dof()` entries.
@@ -117,12 +120,18 @@ pub fn geodesic_residual(
         return ResidualGeometry::new(robot, metric, q).residual(qd, qdd);
     }
     let n = robot.dof();
-    match metric.kinetic_weight() {
-        Some(w) => SpatialChain::with(robot, q, |chain| {
-            residual_of_parts(metric, n, None, Some((w, chain)), qd, qdd)
-        }),
-        None => residual_of_parts(metric, n, None, None, qd, qdd),
+    let mut r = residual_of_parts(metric, n, None, None, qd, qdd);
+    if let Some(w) = metric.kinetic_weight() {
+        assert!(
+            q.len() == n && qd.len() == n && qdd.len() == n,
+            "geodesic_residual: lengths"
+        );
+        // `M qdd + C qd` by Newton-Euler in link coordinates: without pose terms no world
+        // geometry is needed.
+        let kinetic = newton_euler_in_link_frames::<true>(robot, q, qd, qdd, Vector3::zeros());
+        r.accumulate(w, &kinetic);
     }
+    r
 }
 
 /// `G qdd + b` from the parts of [`ResidualGeometry`] (see [`ResidualGeometry::residual`]).

@@ -56,6 +56,53 @@ impl Placement {
         }
     }
 
+    /// The translation `t` (the placed frame's origin in parent coordinates).
+    #[inline(always)]
+    pub(crate) fn translation(&self) -> &Vector3<f64> {
+        &self.translation
+    }
+
+    /// `R^T u` for each `u`: parent coordinates re-expressed on the placed frame's axes,
+    /// skipping the rotation's zero and unit entries (one match for all the vectors).
+    #[inline(always)]
+    pub(crate) fn rotate_inverse<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
+        // With `(a, b) = (k + 1, k + 2) mod 3`: `(R^T u)_a = b0 u_a + b2 u_b` and
+        // `(R^T u)_b = b1 u_a + b3 u_b`.
+        match self.rotation {
+            PlacementRotation::Identity => u,
+            PlacementRotation::Planar { k: 0, block: b } => {
+                u.map(|u| Vector3::new(u.x, b[0] * u.y + b[2] * u.z, b[1] * u.y + b[3] * u.z))
+            }
+            PlacementRotation::Planar { k: 1, block: b } => {
+                u.map(|u| Vector3::new(b[1] * u.z + b[3] * u.x, u.y, b[0] * u.z + b[2] * u.x))
+            }
+            PlacementRotation::Planar { block: b, .. } => {
+                u.map(|u| Vector3::new(b[0] * u.x + b[2] * u.y, b[1] * u.x + b[3] * u.y, u.z))
+            }
+            PlacementRotation::General(m) => u.map(|u| m.tr_mul(&u)),
+        }
+    }
+
+    /// `R u` for each `u`: the placed frame's coordinates re-expressed on the parent's axes,
+    /// skipping the rotation's zero and unit entries.
+    #[inline(always)]
+    pub(crate) fn rotate<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
+        // `(R u)_a = b0 u_a + b1 u_b` and `(R u)_b = b2 u_a + b3 u_b`.
+        match self.rotation {
+            PlacementRotation::Identity => u,
+            PlacementRotation::Planar { k: 0, block: b } => {
+                u.map(|u| Vector3::new(u.x, b[0] * u.y + b[1] * u.z, b[2] * u.y + b[3] * u.z))
+            }
+            PlacementRotation::Planar { k: 1, block: b } => {
+                u.map(|u| Vector3::new(b[2] * u.z + b[3] * u.x, u.y, b[0] * u.z + b[1] * u.x))
+            }
+            PlacementRotation::Planar { block: b, .. } => {
+                u.map(|u| Vector3::new(b[0] * u.x + b[1] * u.y, b[2] * u.x + b[3] * u.y, u.z))
+            }
+            PlacementRotation::General(m) => u.map(|u| m * u),
+        }
+    }
+
     /// `parent * self`.
     #[inline(always)]
     pub(crate) fn after(&self, parent: &IsometryMatrix3<f64>) -> IsometryMatrix3<f64> {
@@ -100,10 +147,6 @@ pub(crate) struct JointStep {
     pub origin: Placement,
     /// Whether the joint axis is exactly `z`.
     pub about_z: bool,
-    /// The origin's rotation `R_o` (joint frame in the parent link frame), dense.
-    pub origin_rotation: Matrix3<f64>,
-    /// The origin's translation `p_o` (joint frame origin in parent link coordinates).
-    pub origin_translation: Vector3<f64>,
     /// Revolute or prismatic.
     pub kind: JointKind,
     /// The joint's unit axis in its own frame.
@@ -128,8 +171,6 @@ impl JointStep {
         JointStep {
             origin: Placement::new(&joint.origin),
             about_z: joint.axis.into_inner() == Vector3::z(),
-            origin_rotation: *joint.origin.rotation.matrix(),
-            origin_translation: joint.origin.translation.vector,
             kind: joint.kind,
             axis: joint.axis,
         }
@@ -139,37 +180,6 @@ impl JointStep {
     #[inline(always)]
     pub(crate) fn revolute(&self) -> bool {
         self.kind == JointKind::Revolute
-    }
-
-    /// The pose of the link the joint moves in its parent link's frame at `q`,
-    /// `origin_i motion_i(q) = (R, p)`: the rotation `R` (child axes in parent coordinates) and
-    /// the child origin `p` (parent coordinates). About `z`, `R = R_o RotZ(q)` mixes the first
-    /// two columns of `R_o` by `(cos q, sin q)`.
-    #[inline(always)]
-    pub(crate) fn relative(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let r = &self.origin_rotation;
-        match self.kind {
-            JointKind::Revolute if self.about_z => {
-                let (s, c) = sin_cos(q);
-                let (x, y) = (r.column(0), r.column(1));
-                (
-                    Matrix3::from_columns(&[
-                        x * c + y * s,
-                        y * c - x * s,
-                        r.column(2).into_owned(),
-                    ]),
-                    self.origin_translation,
-                )
-            }
-            JointKind::Revolute => (
-                r * Rotation3::from_axis_angle(&self.axis, q).matrix(),
-                self.origin_translation,
-            ),
-            JointKind::Prismatic => (
-                *r,
-                self.origin_translation + r * (self.axis.into_inner() * q),
-            ),
-        }
     }
 
     /// The joint frame `T_{i-1} origin_i` and the link pose `T_i = T_{i-1} origin_i
@@ -255,6 +265,11 @@ mod tests {
                     < 1e-15
             );
             assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
+            let u = Vector3::new(0.3, -0.8, 1.7);
+            let [back] = placement.rotate_inverse([u]);
+            assert!((back - r.matrix().tr_mul(&u)).norm() < 1e-15, "{kind}");
+            let [forth] = placement.rotate([u]);
+            assert!((forth - r.matrix() * u).norm() < 1e-15, "{kind}");
         }
     }
 }
