@@ -9,7 +9,7 @@ use super::spatial::{Force, Motion};
 use super::spatial_inertia::RigidBody;
 use crate::linalg::sin_cos::sin_cos;
 use crate::linalg::{JointVector, MAX_JOINTS};
-use crate::robot::{JointStep, Robot};
+use crate::robot::{JointStep, MassDistribution, Robot};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// `tau = M(q) qdd + C(q, qd) qd + g(q)` of `robot` under the gravitational acceleration
@@ -56,7 +56,23 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
     // `(sin q_i, cos q_i)` of the joints about `z`, for the backward pass.
     let mut turn = [(0.0, 1.0); MAX_JOINTS];
     let mut f = [Force::zero(); MAX_JOINTS];
-    for i in 0..n {
+    let mut first = 0;
+    if n > 0 && steps[0].about_z && steps[0].revolute() {
+        // The first link from the base at rest: the loop's step below with `v_0 = 0` and
+        // `a_0 = [0; a_0]`, without its products of zeros: `v_1 = [e_z qd; 0]` and
+        // `a_1 = [e_z qdd; R^T a_0]`.
+        let (s, c) = sin_cos(q[0]);
+        turn[0] = (s, c);
+        let [g] = steps[0].origin.rotate_inverse([a.linear]);
+        v.angular.z = qd[0];
+        a = Motion {
+            angular: Vector3::new(0.0, 0.0, if ACCELERATION { qdd[0] } else { 0.0 }),
+            linear: Vector3::new(c * g.x + s * g.y, c * g.y - s * g.x, g.z),
+        };
+        f[0] = link_body(&bodies[0]).net_force(&v, &a);
+        first = 1;
+    }
+    for i in first..n {
         let step = &steps[i];
         let p = step.origin.translation();
         // Into the joint frame (the child's frame at q = 0): `^jX_{lambda(i)}`.
@@ -88,38 +104,22 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
                 ),
             };
         } else {
-            let (r, t) = joint_motion(step, q[i]);
-            let vp = to_child(
-                &r,
-                &t,
+            (v, a) = through_joint_motion(
+                step,
+                q[i],
+                qd_i,
+                qdd_i,
                 &Motion {
                     angular: w,
                     linear: lin,
                 },
-            );
-            let ap = to_child(
-                &r,
-                &t,
                 &Motion {
                     angular: w_dot,
                     linear: lin_dot,
                 },
             );
-            let s = subspace(step.revolute(), &step.axis.into_inner());
-            let s_qd = s * qd_i;
-            a = ap + vp.cross_motion(&s_qd);
-            if ACCELERATION {
-                a += s * qdd_i;
-            }
-            v = vp + s_qd;
         }
-        let body = &bodies[i];
-        let body = RigidBody {
-            mass: body.mass,
-            center_of_mass: body.center_of_mass,
-            central: body.inertia,
-        };
-        f[i] = body.net_force(&v, &a);
+        f[i] = link_body(&bodies[i]).net_force(&v, &a);
     }
     let mut tau = JointVector::zeros(n);
     let mut transmitted = Force::zero();
@@ -135,9 +135,8 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
                 .map(|u| Vector3::new(c * u.x - s * u.y, s * u.x + c * u.y, u.z));
             (moment, force)
         } else {
-            tau[i] = subspace(step.revolute(), &step.axis.into_inner()).dot(&transmitted);
-            let (r, t) = joint_motion(step, q[i]);
-            let f = to_parent(&r, &t, &transmitted);
+            let (tau_i, f) = back_through_joint_motion(step, q[i], &transmitted);
+            tau[i] = tau_i;
             (f.moment, f.force)
         };
         if i == 0 {
@@ -151,6 +150,46 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
         };
     }
     tau
+}
+
+/// A link's constant mass properties in its own frame: mass, centre of mass and the
+/// rotational inertia about it.
+#[inline(always)]
+fn link_body(body: &MassDistribution) -> RigidBody {
+    RigidBody {
+        mass: body.mass,
+        center_of_mass: body.center_of_mass,
+        central: body.inertia,
+    }
+}
+
+/// The forward step through a joint that is not a revolute joint about `z` (kept out of the
+/// main loop, whose registers it would otherwise crowd): from the velocity `v` and
+/// acceleration `a` in the joint frame, `v_i = ^iX_j v + S_i qd` and
+/// `a_i = ^iX_j a + S_i qdd + v_i x S_i qd` (eqs. 5.7, 5.8) across the joint's motion.
+#[inline(never)]
+fn through_joint_motion(
+    step: &JointStep,
+    q: f64,
+    qd: f64,
+    qdd: f64,
+    v: &Motion,
+    a: &Motion,
+) -> (Motion, Motion) {
+    let (r, t) = joint_motion(step, q);
+    let (vp, ap) = (to_child(&r, &t, v), to_child(&r, &t, a));
+    let s = subspace(step.revolute(), &step.axis.into_inner());
+    let s_qd = s * qd;
+    (vp + s_qd, ap + vp.cross_motion(&s_qd) + s * qdd)
+}
+
+/// The backward step through such a joint: `tau = S^T F` (eq. 5.11) and the transmitted force
+/// `F` in the joint frame, `^jX_i^* F` (eq. 2.25).
+#[inline(never)]
+fn back_through_joint_motion(step: &JointStep, q: f64, transmitted: &Force) -> (f64, Force) {
+    let tau = subspace(step.revolute(), &step.axis.into_inner()).dot(transmitted);
+    let (r, t) = joint_motion(step, q);
+    (tau, to_parent(&r, &t, transmitted))
 }
 
 /// The motion of a joint at `q` as the pose `(R_q, p_q)` of its child link in the joint
