@@ -120,18 +120,37 @@ pub fn geodesic_residual(
         return ResidualGeometry::new(robot, metric, q).residual(qd, qdd);
     }
     let n = robot.dof();
-    let mut r = residual_of_parts(metric, n, None, None, qd, qdd);
-    if let Some(w) = metric.kinetic_weight() {
-        assert!(
-            q.len() == n && qd.len() == n && qdd.len() == n,
-            "geodesic_residual: lengths"
-        );
-        // `M qdd + C qd` by Newton-Euler in link coordinates: without pose terms no world
-        // geometry is needed.
-        let kinetic = newton_euler_in_link_frames::<true>(robot, q, qd, qdd, Vector3::zeros());
-        r.accumulate(w, &kinetic);
-    }
+    let mut r = match metric.kinetic_weight() {
+        Some(w) => {
+            assert!(
+                q.len() == n && qd.len() == n && qdd.len() == n,
+                "geodesic_residual: lengths"
+            );
+            // `M qdd + C qd` by Newton-Euler in link coordinates: without pose terms no world
+            // geometry is needed.
+            let kinetic = newton_euler_in_link_frames::<true>(robot, q, qd, qdd, Vector3::zeros());
+            if w == 1.0 {
+                kinetic
+            } else {
+                kinetic.scaled(w)
+            }
+        }
+        None => JointVector::zeros(n),
+    };
+    add_joint_terms(metric, qdd, &mut r);
     r
+}
+
+/// `r += K qdd` for the joint terms of `metric` (weights included).
+#[inline(always)]
+fn add_joint_terms(metric: &Metric, qdd: &[f64], r: &mut JointVector) {
+    for t in &metric.terms {
+        if let MetricTerm::Joint(k) = &t.term {
+            for i in 0..r.len() {
+                r[i] += t.weight * k.weights[i] * qdd[i];
+            }
+        }
+    }
 }
 
 /// `G qdd + b` from the parts of [`ResidualGeometry`] (see [`ResidualGeometry::residual`]).
@@ -152,13 +171,7 @@ fn residual_of_parts(
         acc.angular += a;
         r = weighted_jt(p.weights, &p.jacobian, &acc.linear, &acc.angular);
     }
-    for t in &metric.terms {
-        if let MetricTerm::Joint(k) = &t.term {
-            for i in 0..n {
-                r[i] += t.weight * k.weights[i] * qdd[i];
-            }
-        }
-    }
+    add_joint_terms(metric, qdd, &mut r);
     if let Some((w, chain)) = kinetic {
         r.accumulate(w, &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()));
     }
