@@ -74,13 +74,12 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
     }
     for i in first..n {
         let step = &steps[i];
-        let p = step.origin.translation();
         // Into the joint frame (the child's frame at q = 0): `^jX_{lambda(i)}`.
         let [w, lin, w_dot, lin_dot] = step.origin.rotate_inverse([
             v.angular,
-            v.linear + v.angular.cross(p),
+            step.origin.shift_motion(&v.angular, &v.linear),
             a.angular,
-            a.linear + a.angular.cross(p),
+            step.origin.shift_motion(&a.angular, &a.linear),
         ]);
         let qd_i = qd[i];
         let qdd_i = if ACCELERATION { qdd[i] } else { 0.0 };
@@ -145,7 +144,7 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
         // Through the joint origin, into the parent: `^{lambda(i)}X_j^*`.
         let [moment, force] = step.origin.rotate([moment, force]);
         transmitted = Force {
-            moment: moment + step.origin.translation().cross(&force),
+            moment: step.origin.shift_force(&moment, &force),
             force,
         };
     }

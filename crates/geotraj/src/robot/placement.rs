@@ -23,11 +23,26 @@ enum PlacementRotation {
     General(Matrix3<f64>),
 }
 
+/// The translation of a [`Placement`], by its exact sparsity: joint origins mostly lie on one
+/// coordinate axis of the parent (a DH row's `a` or `d`), or at its origin, so that a cross
+/// product with it needs 2 multiplications or none instead of 6. Only entries that are exactly
+/// 0 are skipped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum PlacementTranslation {
+    /// `t = 0`.
+    Zero,
+    /// `t = d e_k`.
+    Axis { k: usize, d: f64 },
+    /// Any other translation.
+    General,
+}
+
 /// A rigid transform `[R | t]` in the form that makes `parent * self` cheap.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Placement {
     rotation: PlacementRotation,
     translation: Vector3<f64>,
+    sparsity: PlacementTranslation,
 }
 
 impl Placement {
@@ -50,16 +65,56 @@ impl Placement {
         } else {
             PlacementRotation::General(*r)
         };
+        let t = t.translation.vector;
+        let nonzero: Vec<usize> = (0..3).filter(|&k| t[k] != 0.0).collect();
+        let sparsity = match nonzero[..] {
+            [] => PlacementTranslation::Zero,
+            [k] => PlacementTranslation::Axis { k, d: t[k] },
+            _ => PlacementTranslation::General,
+        };
         Placement {
             rotation,
-            translation: t.translation.vector,
+            translation: t,
+            sparsity,
         }
     }
 
-    /// The translation `t` (the placed frame's origin in parent coordinates).
+    /// `v + w x t`: the velocity `v` of the parent's origin carried to the placed frame's origin
+    /// on a body turning at `w` (parent coordinates), skipping the zero entries of `t`.
     #[inline(always)]
-    pub(crate) fn translation(&self) -> &Vector3<f64> {
-        &self.translation
+    pub(crate) fn shift_motion(&self, w: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+        // w x (d e_x) = d (0, w_z, -w_y), w x (d e_y) = d (-w_z, 0, w_x),
+        // w x (d e_z) = d (w_y, -w_x, 0).
+        match self.sparsity {
+            PlacementTranslation::Zero => *v,
+            PlacementTranslation::Axis { k: 0, d } => {
+                Vector3::new(v.x, v.y + w.z * d, v.z - w.y * d)
+            }
+            PlacementTranslation::Axis { k: 1, d } => {
+                Vector3::new(v.x - w.z * d, v.y, v.z + w.x * d)
+            }
+            PlacementTranslation::Axis { d, .. } => Vector3::new(v.x + w.y * d, v.y - w.x * d, v.z),
+            PlacementTranslation::General => v + w.cross(&self.translation),
+        }
+    }
+
+    /// `n + t x f`: the moment `n` about the placed frame's origin of a force `f` re-taken
+    /// about the parent's origin (parent coordinates), skipping the zero entries of `t`.
+    #[inline(always)]
+    pub(crate) fn shift_force(&self, n: &Vector3<f64>, f: &Vector3<f64>) -> Vector3<f64> {
+        // (d e_x) x f = d (0, -f_z, f_y), (d e_y) x f = d (f_z, 0, -f_x),
+        // (d e_z) x f = d (-f_y, f_x, 0).
+        match self.sparsity {
+            PlacementTranslation::Zero => *n,
+            PlacementTranslation::Axis { k: 0, d } => {
+                Vector3::new(n.x, n.y - f.z * d, n.z + f.y * d)
+            }
+            PlacementTranslation::Axis { k: 1, d } => {
+                Vector3::new(n.x + f.z * d, n.y, n.z - f.x * d)
+            }
+            PlacementTranslation::Axis { d, .. } => Vector3::new(n.x - f.y * d, n.y + f.x * d, n.z),
+            PlacementTranslation::General => n + self.translation.cross(f),
+        }
     }
 
     /// `R^T u` for each `u`: parent coordinates re-expressed on the placed frame's axes,
@@ -109,7 +164,14 @@ impl Placement {
         let p = parent.rotation.matrix();
         let (x, y, z) = (p.column(0), p.column(1), p.column(2));
         let t = &self.translation;
-        let origin = parent.translation.vector + x * t.x + y * t.y + z * t.z;
+        let o = &parent.translation.vector;
+        let origin = match self.sparsity {
+            PlacementTranslation::Zero => *o,
+            PlacementTranslation::Axis { k: 0, d } => o + x * d,
+            PlacementTranslation::Axis { k: 1, d } => o + y * d,
+            PlacementTranslation::Axis { d, .. } => o + z * d,
+            PlacementTranslation::General => o + x * t.x + y * t.y + z * t.z,
+        };
         let columns = match self.rotation {
             PlacementRotation::Identity => [x.into_owned(), y.into_owned(), z.into_owned()],
             // Fixing x: the y and z columns mix; fixing y: z and x; fixing z: x and y.
@@ -270,6 +332,38 @@ mod tests {
             assert!((back - r.matrix().tr_mul(&u)).norm() < 1e-15, "{kind}");
             let [forth] = placement.rotate([u]);
             assert!((forth - r.matrix() * u).norm() < 1e-15, "{kind}");
+        }
+    }
+
+    #[test]
+    fn shifts_match_the_cross_products() {
+        let (w, v) = (Vector3::new(0.3, -0.8, 1.7), Vector3::new(-1.1, 0.4, 0.9));
+        let parent = IsometryMatrix3::from_parts(
+            Translation3::new(0.3, -1.2, 0.7),
+            Rotation3::from_euler_angles(0.4, -1.1, 2.3),
+        );
+        let translations = [
+            Vector3::zeros(),
+            Vector3::new(0.2, 0.0, 0.0),
+            Vector3::new(0.0, -0.316, 0.0),
+            Vector3::new(0.0, 0.0, 0.333),
+            Vector3::new(-0.0825, 0.384, 0.0),
+        ];
+        let kinds = [
+            "Zero",
+            "Axis { k: 0",
+            "Axis { k: 1",
+            "Axis { k: 2",
+            "General",
+        ];
+        for (t, kind) in translations.iter().zip(kinds) {
+            let origin = IsometryMatrix3::from_parts(Translation3::from(*t), Rotation3::identity());
+            let placement = Placement::new(&origin);
+            assert!(format!("{:?}", placement.sparsity).starts_with(kind));
+            assert_eq!(placement.shift_motion(&w, &v), v + w.cross(t), "{kind}");
+            assert_eq!(placement.shift_force(&w, &v), w + t.cross(&v), "{kind}");
+            let (got, expected) = (placement.after(&parent), parent * origin);
+            assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
         }
     }
 }
