@@ -253,13 +253,28 @@ mod tests {
     /// Revolute and prismatic joints about and along `z` and along other axes, on rotated
     /// origins, with a rotated base: every branch of the link-frame recursion.
     fn mixed_chain() -> Robot {
-        let axes = [
+        chain_of(&[
             (JointKind::Revolute, Vector3::z()),
             (JointKind::Prismatic, Vector3::new(0.3, -0.5, 0.8)),
             (JointKind::Revolute, Vector3::new(-0.6, 0.2, 0.4)),
             (JointKind::Prismatic, Vector3::z()),
             (JointKind::Revolute, Vector3::z()),
-        ];
+        ])
+    }
+
+    /// As [`mixed_chain`], starting with joints not about `z` (the first link is not the
+    /// special case of the recursion).
+    fn mixed_chain_from_a_slanted_joint() -> Robot {
+        chain_of(&[
+            (JointKind::Revolute, Vector3::new(-0.6, 0.2, 0.4)),
+            (JointKind::Revolute, Vector3::z()),
+            (JointKind::Prismatic, Vector3::new(0.3, -0.5, 0.8)),
+            (JointKind::Revolute, Vector3::z()),
+        ])
+    }
+
+    /// A chain of the given joints on rotated origins, with a rotated base.
+    fn chain_of(axes: &[(JointKind, Vector3<f64>)]) -> Robot {
         let joints = axes
             .iter()
             .enumerate()
@@ -316,7 +331,7 @@ mod tests {
     #[test]
     fn matches_the_fixed_frame_recursion() {
         let gravity = Vector3::new(0.3, -0.2, -9.81);
-        for robot in [mixed_chain(), panda()] {
+        for robot in [mixed_chain(), mixed_chain_from_a_slanted_joint(), panda()] {
             let n = robot.dof();
             let q: Vec<f64> = (0..n).map(|i| 0.7 - 0.45 * i as f64).collect();
             let qd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64 - 2.0)).collect();

@@ -177,3 +177,58 @@ fn residual_of_parts(
     }
     r
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::metric::JointMetric;
+
+    fn panda() -> Robot {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/robots/panda.urdf"
+        );
+        let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
+        crate::robot::urdf::robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
+    }
+
+    /// Without pose terms the kinetic term runs in link coordinates; it must equal
+    /// `w (M qdd + C qd) + K qdd` from the fixed-frame CRBA and Newton-Euler, and the
+    /// residual of a [`ResidualGeometry`] at the same configuration.
+    #[test]
+    fn the_kinetic_residual_is_m_qdd_plus_c_qd() {
+        let robot = panda();
+        let n = robot.dof();
+        let q = [0.3, -0.7, 0.4, -2.1, 0.2, 1.4, -0.6];
+        let qd = [0.5, -0.3, 0.8, 0.2, -0.9, 0.4, 1.1];
+        let qdd = [-0.4, 1.2, 0.3, -0.8, 0.6, -1.5, 0.9];
+        let joint = JointMetric::identity(n);
+        for metric in [
+            Metric::kinetic(),
+            Metric::from_term(MetricTerm::Kinetic).plus(0.4, MetricTerm::Joint(joint)),
+            Metric::joint(n).plus(2.5, MetricTerm::Kinetic),
+        ] {
+            let w = metric.kinetic_weight().unwrap();
+            let chain = SpatialChain::new(&robot, &q).unwrap();
+            let m = composite_rigid_body(&chain);
+            let c = recursive_newton_euler(&chain, &qd, &[0.0; 7], Vector3::zeros());
+            let qdd_v = JointVector::from_slice(&qdd).unwrap();
+            let mut expected = m.mul_vector(&qdd_v).add_scaled(1.0, &c).scaled(w);
+            for t in &metric.terms {
+                if let MetricTerm::Joint(k) = &t.term {
+                    for i in 0..n {
+                        expected[i] += t.weight * k.weights[i] * qdd[i];
+                    }
+                }
+            }
+            let got = geodesic_residual(&robot, &metric, &q, &qd, &qdd);
+            let scale = expected.max_abs();
+            assert!(
+                got.sub(&expected).max_abs() < 1e-12 * scale,
+                "{got:?} vs {expected:?}"
+            );
+            let geometry = ResidualGeometry::new(&robot, &metric, &q).residual(&qd, &qdd);
+            assert!(geometry.sub(&got).max_abs() < 1e-12 * scale);
+        }
+    }
+}
