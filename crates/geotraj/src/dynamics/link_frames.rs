@@ -3,7 +3,9 @@
 //! coordinate transforms `^iX_{lambda(i)}`. For inverse dynamics alone this costs fewer
 //! operations than the fixed-frame form of [`super::recursive_newton_euler`]: the links' mass
 //! properties stay constant (no rotation of inertias into world axes), no world poses are
-//! needed, and a joint about `z` has the motion subspace `S = [e_z; 0]`.
+//! needed, and a joint about `z` has the motion subspace `S = [e_z; 0]`. With `qdd` and no
+//! gravity it is also the kinetic metric's geodesic residual `M qdd + C qd`
+//! ([`crate::metric::geodesic_residual`]).
 
 use super::spatial::{Force, Motion};
 use super::spatial_inertia::RigidBody;
@@ -152,7 +154,7 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
 }
 
 /// A link's constant mass properties in its own frame: mass, centre of mass and the
-/// rotational inertia about it.
+/// rotational inertia about it, the ten parameters of its spatial inertia (eq. 2.63).
 #[inline(always)]
 fn link_body(body: &MassDistribution) -> RigidBody {
     RigidBody {

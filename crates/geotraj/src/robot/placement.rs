@@ -80,7 +80,9 @@ impl Placement {
     }
 
     /// `v + w x t`: the velocity `v` of the parent's origin carried to the placed frame's origin
-    /// on a body turning at `w` (parent coordinates), skipping the zero entries of `t`.
+    /// on a body turning at `w` (parent coordinates), skipping the zero entries of `t`: the
+    /// translation part of a motion transform (Featherstone 2008, eq. 2.24, `v - r x w` with
+    /// `r = t`).
     #[inline(always)]
     pub(crate) fn shift_motion(&self, w: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
         // w x (d e_x) = d (0, w_z, -w_y), w x (d e_y) = d (-w_z, 0, w_x),
@@ -99,7 +101,8 @@ impl Placement {
     }
 
     /// `n + t x f`: the moment `n` about the placed frame's origin of a force `f` re-taken
-    /// about the parent's origin (parent coordinates), skipping the zero entries of `t`.
+    /// about the parent's origin (parent coordinates), skipping the zero entries of `t`: the
+    /// translation part of a force transform (Featherstone 2008, eq. 2.25).
     #[inline(always)]
     pub(crate) fn shift_force(&self, n: &Vector3<f64>, f: &Vector3<f64>) -> Vector3<f64> {
         // (d e_x) x f = d (0, -f_z, f_y), (d e_y) x f = d (f_z, 0, -f_x),
@@ -118,7 +121,8 @@ impl Placement {
     }
 
     /// `R^T u` for each `u`: parent coordinates re-expressed on the placed frame's axes,
-    /// skipping the rotation's zero and unit entries (one match for all the vectors).
+    /// skipping the rotation's zero and unit entries (one match for all the vectors); the
+    /// rotation `E = R^T` of a Plücker transform (Featherstone 2008, eq. 2.24).
     #[inline(always)]
     pub(crate) fn rotate_inverse<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
         // With `(a, b) = (k + 1, k + 2) mod 3`: `(R^T u)_a = b0 u_a + b2 u_b` and
@@ -139,7 +143,7 @@ impl Placement {
     }
 
     /// `R u` for each `u`: the placed frame's coordinates re-expressed on the parent's axes,
-    /// skipping the rotation's zero and unit entries.
+    /// skipping the rotation's zero and unit entries (`E^T` in eq. 2.25's force transform).
     #[inline(always)]
     pub(crate) fn rotate<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
         // `(R u)_a = b0 u_a + b1 u_b` and `(R u)_b = b2 u_a + b3 u_b`.
