@@ -65,11 +65,17 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
         // `a_1 = [e_z qdd; R^T a_0]`.
         let (s, c) = sin_cos(q[0]);
         turn[0] = (s, c);
-        let [g] = steps[0].origin.rotate_inverse([a.linear]);
+        let linear = if gravity == Vector3::zeros() {
+            // `C qd` and the kinetic residual: the base does not accelerate.
+            Vector3::zeros()
+        } else {
+            let [g] = steps[0].origin.rotate_inverse([a.linear]);
+            Vector3::new(c * g.x + s * g.y, c * g.y - s * g.x, g.z)
+        };
         v.angular.z = qd[0];
         a = Motion {
             angular: Vector3::new(0.0, 0.0, if ACCELERATION { qdd[0] } else { 0.0 }),
-            linear: Vector3::new(c * g.x + s * g.y, c * g.y - s * g.x, g.z),
+            linear,
         };
         f[0] = link_body(&bodies[0]).net_force(&v, &a);
         first = 1;
