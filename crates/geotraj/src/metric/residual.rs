@@ -4,7 +4,9 @@
 //! linearization.
 
 use super::{weighted_jt, Metric, MetricTerm, PoseWeights};
-use crate::dynamics::{composite_rigid_body, recursive_newton_euler, SpatialChain};
+use crate::dynamics::{
+    composite_rigid_body, newton_euler_in_link_frames, recursive_newton_euler, SpatialChain,
+};
 use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames, Jacobian};
 use crate::linalg::{JointMatrix, JointVector};
 use crate::robot::Robot;
@@ -101,8 +103,9 @@ impl<'a> ResidualGeometry<'a> {
 /// `M qdd + C qd` by one Newton-Euler pass. It is what collocation drives to zero; for the
 /// kinetic metric it is the joint torque the motion would need. Allocates nothing.
 ///
-/// Without pose terms the links' bodies are built in place and used once (no frames kept, no
-/// copy of the chain); with them this is [`ResidualGeometry::residual`] on a fresh geometry.
+/// Without pose terms the kinetic term is the Newton-Euler recursion in link coordinates
+/// (Featherstone 2008, Table 5.1 as written), which needs no world poses; with them this is
+/// [`ResidualGeometry::residual`] on a fresh geometry.
 ///
 /// # Panics
 /// If `q`, `qd` or `qdd` do not have `robot.dof()` entries.
@@ -117,11 +120,36 @@ pub fn geodesic_residual(
         return ResidualGeometry::new(robot, metric, q).residual(qd, qdd);
     }
     let n = robot.dof();
-    match metric.kinetic_weight() {
-        Some(w) => SpatialChain::with(robot, q, |chain| {
-            residual_of_parts(metric, n, None, Some((w, chain)), qd, qdd)
-        }),
-        None => residual_of_parts(metric, n, None, None, qd, qdd),
+    let mut r = match metric.kinetic_weight() {
+        Some(w) => {
+            assert!(
+                q.len() == n && qd.len() == n && qdd.len() == n,
+                "geodesic_residual: lengths"
+            );
+            // `M qdd + C qd` by Newton-Euler in link coordinates: without pose terms no world
+            // geometry is needed.
+            let kinetic = newton_euler_in_link_frames::<true>(robot, q, qd, qdd, Vector3::zeros());
+            if w == 1.0 {
+                kinetic
+            } else {
+                kinetic.scaled(w)
+            }
+        }
+        None => JointVector::zeros(n),
+    };
+    add_joint_terms(metric, qdd, &mut r);
+    r
+}
+
+/// `r += K qdd` for the joint terms of `metric` (weights included).
+#[inline(always)]
+fn add_joint_terms(metric: &Metric, qdd: &[f64], r: &mut JointVector) {
+    for t in &metric.terms {
+        if let MetricTerm::Joint(k) = &t.term {
+            for i in 0..r.len() {
+                r[i] += t.weight * k.weights[i] * qdd[i];
+            }
+        }
     }
 }
 
@@ -143,15 +171,64 @@ fn residual_of_parts(
         acc.angular += a;
         r = weighted_jt(p.weights, &p.jacobian, &acc.linear, &acc.angular);
     }
-    for t in &metric.terms {
-        if let MetricTerm::Joint(k) = &t.term {
-            for i in 0..n {
-                r[i] += t.weight * k.weights[i] * qdd[i];
-            }
-        }
-    }
+    add_joint_terms(metric, qdd, &mut r);
     if let Some((w, chain)) = kinetic {
         r.accumulate(w, &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()));
     }
     r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::metric::JointMetric;
+
+    fn panda() -> Robot {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/robots/panda.urdf"
+        );
+        let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
+        crate::robot::urdf::robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
+    }
+
+    /// Without pose terms the kinetic term runs in link coordinates; it must equal
+    /// `w (M qdd + C qd) + K qdd` from the fixed-frame CRBA and Newton-Euler, and the
+    /// residual of a [`ResidualGeometry`] at the same configuration.
+    #[test]
+    fn the_kinetic_residual_is_m_qdd_plus_c_qd() {
+        let robot = panda();
+        let n = robot.dof();
+        let q = [0.3, -0.7, 0.4, -2.1, 0.2, 1.4, -0.6];
+        let qd = [0.5, -0.3, 0.8, 0.2, -0.9, 0.4, 1.1];
+        let qdd = [-0.4, 1.2, 0.3, -0.8, 0.6, -1.5, 0.9];
+        let joint = JointMetric::identity(n);
+        for metric in [
+            Metric::kinetic(),
+            Metric::from_term(MetricTerm::Kinetic).plus(0.4, MetricTerm::Joint(joint)),
+            Metric::joint(n).plus(2.5, MetricTerm::Kinetic),
+        ] {
+            let w = metric.kinetic_weight().unwrap();
+            let chain = SpatialChain::new(&robot, &q).unwrap();
+            let m = composite_rigid_body(&chain);
+            let c = recursive_newton_euler(&chain, &qd, &[0.0; 7], Vector3::zeros());
+            let qdd_v = JointVector::from_slice(&qdd).unwrap();
+            let mut expected = m.mul_vector(&qdd_v).add_scaled(1.0, &c).scaled(w);
+            for t in &metric.terms {
+                if let MetricTerm::Joint(k) = &t.term {
+                    for i in 0..n {
+                        expected[i] += t.weight * k.weights[i] * qdd[i];
+                    }
+                }
+            }
+            let got = geodesic_residual(&robot, &metric, &q, &qd, &qdd);
+            let scale = expected.max_abs();
+            assert!(
+                got.sub(&expected).max_abs() < 1e-12 * scale,
+                "{got:?} vs {expected:?}"
+            );
+            let geometry = ResidualGeometry::new(&robot, &metric, &q).residual(&qd, &qdd);
+            assert!(geometry.sub(&got).max_abs() < 1e-12 * scale);
+        }
+    }
 }

@@ -23,11 +23,26 @@ enum PlacementRotation {
     General(Matrix3<f64>),
 }
 
+/// The translation of a [`Placement`], by its exact sparsity: joint origins mostly lie on one
+/// coordinate axis of the parent (a DH row's `a` or `d`), or at its origin, so that a cross
+/// product with it needs 2 multiplications or none instead of 6. Only entries that are exactly
+/// 0 are skipped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum PlacementTranslation {
+    /// `t = 0`.
+    Zero,
+    /// `t = d e_k`.
+    Axis { k: usize, d: f64 },
+    /// Any other translation.
+    General,
+}
+
 /// A rigid transform `[R | t]` in the form that makes `parent * self` cheap.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Placement {
     rotation: PlacementRotation,
     translation: Vector3<f64>,
+    sparsity: PlacementTranslation,
 }
 
 impl Placement {
@@ -50,9 +65,100 @@ impl Placement {
         } else {
             PlacementRotation::General(*r)
         };
+        let t = t.translation.vector;
+        let nonzero: Vec<usize> = (0..3).filter(|&k| t[k] != 0.0).collect();
+        let sparsity = match nonzero[..] {
+            [] => PlacementTranslation::Zero,
+            [k] => PlacementTranslation::Axis { k, d: t[k] },
+            _ => PlacementTranslation::General,
+        };
         Placement {
             rotation,
-            translation: t.translation.vector,
+            translation: t,
+            sparsity,
+        }
+    }
+
+    /// `v + w x t`: the velocity `v` of the parent's origin carried to the placed frame's origin
+    /// on a body turning at `w` (parent coordinates), skipping the zero entries of `t`: the
+    /// translation part of a motion transform (Featherstone 2008, eq. 2.24, `v - r x w` with
+    /// `r = t`).
+    #[inline(always)]
+    pub(crate) fn shift_motion(&self, w: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+        // w x (d e_x) = d (0, w_z, -w_y), w x (d e_y) = d (-w_z, 0, w_x),
+        // w x (d e_z) = d (w_y, -w_x, 0).
+        match self.sparsity {
+            PlacementTranslation::Zero => *v,
+            PlacementTranslation::Axis { k: 0, d } => {
+                Vector3::new(v.x, v.y + w.z * d, v.z - w.y * d)
+            }
+            PlacementTranslation::Axis { k: 1, d } => {
+                Vector3::new(v.x - w.z * d, v.y, v.z + w.x * d)
+            }
+            PlacementTranslation::Axis { d, .. } => Vector3::new(v.x + w.y * d, v.y - w.x * d, v.z),
+            PlacementTranslation::General => v + w.cross(&self.translation),
+        }
+    }
+
+    /// `n + t x f`: the moment `n` about the placed frame's origin of a force `f` re-taken
+    /// about the parent's origin (parent coordinates), skipping the zero entries of `t`: the
+    /// translation part of a force transform (Featherstone 2008, eq. 2.25).
+    #[inline(always)]
+    pub(crate) fn shift_force(&self, n: &Vector3<f64>, f: &Vector3<f64>) -> Vector3<f64> {
+        // (d e_x) x f = d (0, -f_z, f_y), (d e_y) x f = d (f_z, 0, -f_x),
+        // (d e_z) x f = d (-f_y, f_x, 0).
+        match self.sparsity {
+            PlacementTranslation::Zero => *n,
+            PlacementTranslation::Axis { k: 0, d } => {
+                Vector3::new(n.x, n.y - f.z * d, n.z + f.y * d)
+            }
+            PlacementTranslation::Axis { k: 1, d } => {
+                Vector3::new(n.x + f.z * d, n.y, n.z - f.x * d)
+            }
+            PlacementTranslation::Axis { d, .. } => Vector3::new(n.x - f.y * d, n.y + f.x * d, n.z),
+            PlacementTranslation::General => n + self.translation.cross(f),
+        }
+    }
+
+    /// `R^T u` for each `u`: parent coordinates re-expressed on the placed frame's axes,
+    /// skipping the rotation's zero and unit entries (one match for all the vectors); the
+    /// rotation `E = R^T` of a Plücker transform (Featherstone 2008, eq. 2.24).
+    #[inline(always)]
+    pub(crate) fn rotate_inverse<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
+        // With `(a, b) = (k + 1, k + 2) mod 3`: `(R^T u)_a = b0 u_a + b2 u_b` and
+        // `(R^T u)_b = b1 u_a + b3 u_b`.
+        match self.rotation {
+            PlacementRotation::Identity => u,
+            PlacementRotation::Planar { k: 0, block: b } => {
+                u.map(|u| Vector3::new(u.x, b[0] * u.y + b[2] * u.z, b[1] * u.y + b[3] * u.z))
+            }
+            PlacementRotation::Planar { k: 1, block: b } => {
+                u.map(|u| Vector3::new(b[1] * u.z + b[3] * u.x, u.y, b[0] * u.z + b[2] * u.x))
+            }
+            PlacementRotation::Planar { block: b, .. } => {
+                u.map(|u| Vector3::new(b[0] * u.x + b[2] * u.y, b[1] * u.x + b[3] * u.y, u.z))
+            }
+            PlacementRotation::General(m) => u.map(|u| m.tr_mul(&u)),
+        }
+    }
+
+    /// `R u` for each `u`: the placed frame's coordinates re-expressed on the parent's axes,
+    /// skipping the rotation's zero and unit entries (`E^T` in eq. 2.25's force transform).
+    #[inline(always)]
+    pub(crate) fn rotate<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
+        // `(R u)_a = b0 u_a + b1 u_b` and `(R u)_b = b2 u_a + b3 u_b`.
+        match self.rotation {
+            PlacementRotation::Identity => u,
+            PlacementRotation::Planar { k: 0, block: b } => {
+                u.map(|u| Vector3::new(u.x, b[0] * u.y + b[1] * u.z, b[2] * u.y + b[3] * u.z))
+            }
+            PlacementRotation::Planar { k: 1, block: b } => {
+                u.map(|u| Vector3::new(b[2] * u.z + b[3] * u.x, u.y, b[0] * u.z + b[1] * u.x))
+            }
+            PlacementRotation::Planar { block: b, .. } => {
+                u.map(|u| Vector3::new(b[0] * u.x + b[1] * u.y, b[2] * u.x + b[3] * u.y, u.z))
+            }
+            PlacementRotation::General(m) => u.map(|u| m * u),
         }
     }
 
@@ -62,7 +168,14 @@ impl Placement {
         let p = parent.rotation.matrix();
         let (x, y, z) = (p.column(0), p.column(1), p.column(2));
         let t = &self.translation;
-        let origin = parent.translation.vector + x * t.x + y * t.y + z * t.z;
+        let o = &parent.translation.vector;
+        let origin = match self.sparsity {
+            PlacementTranslation::Zero => *o,
+            PlacementTranslation::Axis { k: 0, d } => o + x * d,
+            PlacementTranslation::Axis { k: 1, d } => o + y * d,
+            PlacementTranslation::Axis { d, .. } => o + z * d,
+            PlacementTranslation::General => o + x * t.x + y * t.y + z * t.z,
+        };
         let columns = match self.rotation {
             PlacementRotation::Identity => [x.into_owned(), y.into_owned(), z.into_owned()],
             // Fixing x: the y and z columns mix; fixing y: z and x; fixing z: x and y.
@@ -100,10 +213,6 @@ pub(crate) struct JointStep {
     pub origin: Placement,
     /// Whether the joint axis is exactly `z`.
     pub about_z: bool,
-    /// The origin's rotation `R_o` (joint frame in the parent link frame), dense.
-    pub origin_rotation: Matrix3<f64>,
-    /// The origin's translation `p_o` (joint frame origin in parent link coordinates).
-    pub origin_translation: Vector3<f64>,
     /// Revolute or prismatic.
     pub kind: JointKind,
     /// The joint's unit axis in its own frame.
@@ -128,8 +237,6 @@ impl JointStep {
         JointStep {
             origin: Placement::new(&joint.origin),
             about_z: joint.axis.into_inner() == Vector3::z(),
-            origin_rotation: *joint.origin.rotation.matrix(),
-            origin_translation: joint.origin.translation.vector,
             kind: joint.kind,
             axis: joint.axis,
         }
@@ -139,37 +246,6 @@ impl JointStep {
     #[inline(always)]
     pub(crate) fn revolute(&self) -> bool {
         self.kind == JointKind::Revolute
-    }
-
-    /// The pose of the link the joint moves in its parent link's frame at `q`,
-    /// `origin_i motion_i(q) = (R, p)`: the rotation `R` (child axes in parent coordinates) and
-    /// the child origin `p` (parent coordinates). About `z`, `R = R_o RotZ(q)` mixes the first
-    /// two columns of `R_o` by `(cos q, sin q)`.
-    #[inline(always)]
-    pub(crate) fn relative(&self, q: f64) -> (Matrix3<f64>, Vector3<f64>) {
-        let r = &self.origin_rotation;
-        match self.kind {
-            JointKind::Revolute if self.about_z => {
-                let (s, c) = sin_cos(q);
-                let (x, y) = (r.column(0), r.column(1));
-                (
-                    Matrix3::from_columns(&[
-                        x * c + y * s,
-                        y * c - x * s,
-                        r.column(2).into_owned(),
-                    ]),
-                    self.origin_translation,
-                )
-            }
-            JointKind::Revolute => (
-                r * Rotation3::from_axis_angle(&self.axis, q).matrix(),
-                self.origin_translation,
-            ),
-            JointKind::Prismatic => (
-                *r,
-                self.origin_translation + r * (self.axis.into_inner() * q),
-            ),
-        }
     }
 
     /// The joint frame `T_{i-1} origin_i` and the link pose `T_i = T_{i-1} origin_i
@@ -254,6 +330,43 @@ mod tests {
                     .max()
                     < 1e-15
             );
+            assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
+            let u = Vector3::new(0.3, -0.8, 1.7);
+            let [back] = placement.rotate_inverse([u]);
+            assert!((back - r.matrix().tr_mul(&u)).norm() < 1e-15, "{kind}");
+            let [forth] = placement.rotate([u]);
+            assert!((forth - r.matrix() * u).norm() < 1e-15, "{kind}");
+        }
+    }
+
+    #[test]
+    fn shifts_match_the_cross_products() {
+        let (w, v) = (Vector3::new(0.3, -0.8, 1.7), Vector3::new(-1.1, 0.4, 0.9));
+        let parent = IsometryMatrix3::from_parts(
+            Translation3::new(0.3, -1.2, 0.7),
+            Rotation3::from_euler_angles(0.4, -1.1, 2.3),
+        );
+        let translations = [
+            Vector3::zeros(),
+            Vector3::new(0.2, 0.0, 0.0),
+            Vector3::new(0.0, -0.316, 0.0),
+            Vector3::new(0.0, 0.0, 0.333),
+            Vector3::new(-0.0825, 0.384, 0.0),
+        ];
+        let kinds = [
+            "Zero",
+            "Axis { k: 0",
+            "Axis { k: 1",
+            "Axis { k: 2",
+            "General",
+        ];
+        for (t, kind) in translations.iter().zip(kinds) {
+            let origin = IsometryMatrix3::from_parts(Translation3::from(*t), Rotation3::identity());
+            let placement = Placement::new(&origin);
+            assert!(format!("{:?}", placement.sparsity).starts_with(kind));
+            assert_eq!(placement.shift_motion(&w, &v), v + w.cross(t), "{kind}");
+            assert_eq!(placement.shift_force(&w, &v), w + t.cross(&v), "{kind}");
+            let (got, expected) = (placement.after(&parent), parent * origin);
             assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
         }
     }
