@@ -273,6 +273,32 @@ fn geodesic_bias(
     b
 }
 
+/// `G(q)` and `b(q, qd)` of a metric without pose terms: no frames or Jacobian are kept, the
+/// links' bodies are built in place for CRBA and Newton-Euler (the same operations as
+/// [`metric_at`] and [`geodesic_bias`] on the same chain).
+fn terms_without_pose(
+    robot: &Robot,
+    metric: &Metric,
+    q: &[f64],
+    qd: &[f64],
+) -> (JointMatrix, JointVector) {
+    let n = robot.dof();
+    let mut g = JointMatrix::zeros(n);
+    metric.add_joint_terms(&mut g);
+    let zero = JointVector::zeros(n);
+    let b = match metric.kinetic_weight() {
+        Some(w) => SpatialChain::with(robot, q, |chain| {
+            g.accumulate(w, &composite_rigid_body(chain));
+            zero.add_scaled(
+                w,
+                &recursive_newton_euler(chain, qd, &zero, Vector3::zeros()),
+            )
+        }),
+        None => zero,
+    };
+    (g, b)
+}
+
 /// `Jdot qd` when the metric has pose terms.
 fn pose_bias(metric: &Metric, frames: &ChainFrames, qd: &[f64]) -> Option<SpatialVector> {
     metric.pose_weights().map(|_| velocity_product(frames, qd))
@@ -303,6 +329,10 @@ pub fn metric_tensor(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
 /// # Panics
 /// If `q` or `qd` do not have `robot.dof()` entries.
 pub fn geodesic_terms(robot: &Robot, metric: &Metric, q: &[f64], qd: &[f64]) -> GeodesicTerms {
+    if metric.pose_weights().is_none() {
+        let (g, b) = terms_without_pose(robot, metric, q, qd);
+        return GeodesicTerms { g, b };
+    }
     let frames = chain_frames(robot, q);
     let m = metric_at(robot, metric, &frames);
     let c = pose_bias(metric, &frames, qd);
@@ -394,6 +424,10 @@ pub fn geodesic_acceleration(
     qd: &[f64],
     threshold: f64,
 ) -> Result<JointVector, MetricSingularity> {
+    if metric.pose_weights().is_none() {
+        let (mut g, b) = terms_without_pose(robot, metric, q, qd);
+        return Ok(MetricFactor::new(&mut g, threshold)?.solve(&b).scaled(-1.0));
+    }
     let frames = chain_frames(robot, q);
     let mut m = metric_at(robot, metric, &frames);
     let factor = MetricFactor::new(&mut m.g, threshold)?;
