@@ -165,6 +165,25 @@ impl Anderson {
     }
 }
 
+/// `x . y` in four interleaved partial sums (a reduction the compiler can keep in vector
+/// registers; the order of the additions differs from a sequential sum only by rounding).
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (xc, yc) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = xc
+        .remainder()
+        .iter()
+        .zip(yc.remainder())
+        .map(|(p, q)| p * q)
+        .sum();
+    for (a, b) in xc.zip(yc) {
+        for l in 0..4 {
+            acc[l] += a[l] * b[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
 /// `argmin |b - sum_j gamma_j a_j|` by the normal equations (at most [`ANDERSON_DEPTH`]
 /// columns); `None` without columns or when they are (nearly) dependent.
 fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<JointVector> {
@@ -172,7 +191,6 @@ fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<JointVector> {
     if m == 0 {
         return None;
     }
-    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     let mut g = JointMatrix::zeros(m);
     let mut rhs = JointVector::zeros(m);
     for i in 0..m {
@@ -219,16 +237,16 @@ fn singular_at(s: f64, q: &JointVector, reciprocal_condition: f64, threshold: f6
 
 impl MetricSamples {
     /// `G` at the nodes of the degree-[`METRIC_DEGREE`] grid (of `grid` itself when that is
-    /// no finer), along the interpolant through `q` on `grid`. Fails with
-    /// [`Error::SingularMetric`] where `G` is singular by [`MetricFactor::new`]'s test.
+    /// no finer), along the interpolant through `q` on `grid`; the ends are taken from
+    /// `previous` when it has them. Whether `G` is singular is judged at the collocation nodes,
+    /// by [`MetricSamples::inverse_at_nodes`].
     fn along(
         robot: &Robot,
         metric: &Metric,
-        threshold: f64,
         grid: &'static ChebyshevGrid,
         q: &[JointVector],
         previous: Option<&MetricSamples>,
-    ) -> Result<MetricSamples, Error> {
+    ) -> MetricSamples {
         let coarse = match ChebyshevGrid::cached(METRIC_DEGREE) {
             Some(c) if c.degree() < grid.degree() => c,
             _ => grid,
@@ -245,24 +263,21 @@ impl MetricSamples {
                 }
             }
             let qs = grid.interpolate(q, s);
-            let gs = metric_tensor(robot, metric, &qs);
             fresh += 1;
-            let mut l = gs;
-            MetricFactor::new(&mut l, threshold)
-                .map_err(|e| singular_at(s, &qs, e.reciprocal_condition, threshold))?;
-            g.push(gs);
+            g.push(metric_tensor(robot, metric, &qs));
         }
         let evaluations = previous.map_or(0, |p| p.evaluations) + fresh;
-        Ok(MetricSamples {
+        MetricSamples {
             grid: coarse,
             g,
             evaluations,
-        })
+        }
     }
 
     /// `G^{-1}` at every node of `grid` (node values `q`), from `G` interpolated there; where
-    /// the interpolated `G` is not positive definite, `G` is evaluated exactly (and
-    /// [`Error::SingularMetric`] returned when that is singular too).
+    /// the interpolated `G` is singular by [`MetricFactor::new`]'s test (not positive
+    /// definite, or a Jacobi-scaled reciprocal condition below `threshold`), `G` is evaluated
+    /// exactly (and [`Error::SingularMetric`] returned when that is singular too).
     fn inverse_at_nodes(
         &self,
         robot: &Robot,
@@ -281,8 +296,8 @@ impl MetricSamples {
                 g.accumulate(*w, gj);
             }
             let inverse = match spd_inverse(&g) {
-                Ok(inverse) => inverse,
-                Err(_) => {
+                Ok(x) if x.reciprocal_condition >= threshold => x.inverse,
+                _ => {
                     let mut g = metric_tensor(robot, metric, &q[i]);
                     MetricFactor::new(&mut g, threshold)
                         .map_err(|e| singular_at(s, &q[i], e.reciprocal_condition, threshold))?;
@@ -358,7 +373,7 @@ impl<'a> Stage<'a> {
         grid: &'static ChebyshevGrid,
         q: Vec<JointVector>,
     ) -> Result<Stage<'a>, Error> {
-        let samples = MetricSamples::along(robot, metric, threshold, grid, &q, None)?;
+        let samples = MetricSamples::along(robot, metric, grid, &q, None);
         let inverse = samples.inverse_at_nodes(robot, metric, threshold, grid, &q)?;
         let n = grid.degree();
         let mut v = q.clone();
@@ -466,11 +481,10 @@ impl<'a> Stage<'a> {
             self.samples = MetricSamples::along(
                 self.robot,
                 self.metric,
-                self.threshold,
                 self.grid,
                 &self.q,
                 Some(&self.samples),
-            )?;
+            );
             self.evaluations += self.samples.evaluations - before;
             self.inverse = self.samples.inverse_at_nodes(
                 self.robot,
@@ -728,6 +742,16 @@ mod tests {
         // No decay information: double, within the limits.
         assert_eq!(next_degree(10, 1e-6, 1e-7, 1e-12, 128), 20);
         assert_eq!(next_degree(100, 1e-6, 1e-7, 1e-12, 128), 128);
+    }
+
+    #[test]
+    fn dot_equals_the_sequential_sum_for_every_length() {
+        for len in 0..14 {
+            let x: Vec<f64> = (0..len).map(|i| (i as f64 * 0.7).sin()).collect();
+            let y: Vec<f64> = (0..len).map(|i| (i as f64 * 0.3).cos()).collect();
+            let plain: f64 = x.iter().zip(&y).map(|(a, b)| a * b).sum();
+            assert!((dot(&x, &y) - plain).abs() < 1e-14, "length {len}");
+        }
     }
 
     #[test]

@@ -12,18 +12,32 @@ use super::cholesky::NotPositiveDefinite;
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::axpy_lanes;
 
+/// The inverse of a symmetric positive definite matrix with its conditioning.
+#[derive(Clone, Copy, Debug)]
+pub struct SpdInverse {
+    /// `A^{-1}`, symmetric to rounding (not exactly).
+    pub inverse: JointMatrix,
+    /// `min_k (p_k / A_kk) / max_k (p_k / A_kk)` over the pivots `p_k`: the pivots are the
+    /// squares of the Cholesky factor's diagonal, so this is the reciprocal condition estimate
+    /// of the Jacobi-scaled `D A D` that `metric::MetricFactor` makes (1 for `n = 0`).
+    pub reciprocal_condition: f64,
+}
+
 /// `A^{-1}` for a symmetric positive definite `a`; fails with the step whose pivot is not
-/// positive and finite (then `a` is not positive definite, or numerically singular). The
-/// result is symmetric to rounding, not exactly.
-pub fn spd_inverse(a: &JointMatrix) -> Result<JointMatrix, NotPositiveDefinite> {
+/// positive and finite (then `a` is not positive definite, or numerically singular).
+pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
     let n = a.dim();
     let mut m = *a;
     let rows = m.rows_mut();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
     for k in 0..n {
         let p = rows[k][k];
         if !(p > 0.0 && p.is_finite()) {
             return Err(NotPositiveDefinite { pivot: k, value: p });
         }
+        let scaled = p / a.get(k, k);
+        lo = lo.min(scaled);
+        hi = hi.max(scaled);
         // Row k becomes (row k with a 1 at k) / p; every other row i loses a_ik of it.
         let r = 1.0 / p;
         rows[k][k] = 1.0;
@@ -39,7 +53,10 @@ pub fn spd_inverse(a: &JointMatrix) -> Result<JointMatrix, NotPositiveDefinite> 
             }
         }
     }
-    Ok(m)
+    Ok(SpdInverse {
+        inverse: m,
+        reciprocal_condition: if n == 0 { 1.0 } else { lo / hi },
+    })
 }
 
 #[cfg(test)]
@@ -59,7 +76,20 @@ mod tests {
                 let bbt: f64 = (0..n).map(|k| b.get(i, k) * b.get(j, k)).sum();
                 scale * (bbt + if i == j { 0.1 } else { 0.0 })
             });
-            let inv = spd_inverse(&a).unwrap();
+            let result = spd_inverse(&a).unwrap();
+            let inv = result.inverse;
+            // The same estimate as the Cholesky factor's (MetricFactor's).
+            let mut l = a;
+            crate::linalg::cholesky::factor_in_place(&mut l).unwrap();
+            let scaled: Vec<f64> = (0..n)
+                .map(|i| l.get(i, i) * l.get(i, i) / a.get(i, i))
+                .collect();
+            let expected = scaled.iter().cloned().fold(f64::INFINITY, f64::min)
+                / scaled.iter().cloned().fold(0.0, f64::max);
+            assert!(
+                (result.reciprocal_condition - expected).abs() < 1e-10 * expected,
+                "case {case}"
+            );
             for i in 0..n {
                 for j in 0..n {
                     let p: f64 = (0..n).map(|k| a.get(i, k) * inv.get(k, j)).sum();
