@@ -326,15 +326,7 @@ mod tests {
         .unwrap()
     }
 
-    /// The Franka Panda of `shared/robots/panda.urdf`: DH-like joints about `z`.
-    fn panda() -> Robot {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/robots/panda.urdf"
-        );
-        let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
-        crate::robot::urdf::robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
-    }
+    use crate::robot::urdf::shared_panda as panda;
 
     #[test]
     fn matches_the_fixed_frame_recursion() {

@@ -376,27 +376,8 @@ mod tests {
     #[test]
     fn the_form_reproduces_the_matrix_with_an_orthogonal_q() {
         for n in [1, 2, 5, 7, 12] {
-            let a = sample(n, 0.7);
-            let s = RealSchur::new(&a).unwrap();
-            let (q, t) = (s.q(), s.t());
-            for i in 0..n {
-                for j in 0..n {
-                    let qtq: f64 = (0..n)
-                        .map(|k| {
-                            (0..n)
-                                .map(|l| q.get(i, k) * t.get(k, l) * q.get(j, l))
-                                .sum::<f64>()
-                        })
-                        .sum();
-                    assert!((qtq - a.get(i, j)).abs() < 1e-13, "n {n}: A[{i}][{j}]");
-                    let qq: f64 = (0..n).map(|k| q.get(k, i) * q.get(k, j)).sum();
-                    let id = if i == j { 1.0 } else { 0.0 };
-                    assert!((qq - id).abs() < 1e-14, "n {n}: Q^T Q");
-                }
-                for j in 0..i.saturating_sub(1) {
-                    assert_eq!(t.get(i, j), 0.0, "n {n}: T[{i}][{j}] below the blocks");
-                }
-            }
+            let (err, orth) = check(&sample(n, 0.7));
+            assert!(err < 1e-13 && orth < 1e-14, "n {n}: {err:e} {orth:e}");
         }
     }
 

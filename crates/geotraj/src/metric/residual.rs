@@ -183,14 +183,7 @@ mod tests {
     use super::*;
     use crate::metric::JointMetric;
 
-    fn panda() -> Robot {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/robots/panda.urdf"
-        );
-        let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
-        crate::robot::urdf::robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
-    }
+    use crate::robot::urdf::shared_panda as panda;
 
     /// Without pose terms the kinetic term runs in link coordinates; it must equal
     /// `w (M qdd + C qd) + K qdd` from the fixed-frame CRBA and Newton-Euler, and the

@@ -670,6 +670,18 @@ impl UrdfTree {
     }
 }
 
+/// The Franka Panda of `shared/robots/panda.urdf` (beside the checkout), to its flange
+/// `panda_link8`: the tests' real 7-joint arm.
+#[cfg(test)]
+pub(crate) fn shared_panda() -> crate::Robot {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/robots/panda.urdf"
+    );
+    let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
+    robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
