@@ -6,7 +6,8 @@
 //! complement of `A`, hence positive, and elimination without pivoting is stable (Higham,
 //! *Accuracy and Stability of Numerical Algorithms*, 2nd ed., §9.3 for Gaussian elimination,
 //! §14.4 for Gauss-Jordan). It costs `n^3` multiplications in `n (n - 1)` row updates of fixed
-//! width, which vectorize: about half the instructions of a Cholesky factor and its inverse.
+//! width, which vectorize: measured in the collocation solve, about a third fewer instructions than
+//! a Cholesky factor and its inverse (1.1k fewer per 7 x 7).
 
 use super::cholesky::NotPositiveDefinite;
 use super::joint_matrix::JointMatrix;
