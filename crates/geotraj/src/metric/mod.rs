@@ -273,30 +273,42 @@ fn geodesic_bias(
     b
 }
 
-/// `G(q)` and `b(q, qd)` of a metric without pose terms: no frames or Jacobian are kept, the
-/// links' bodies are built in place for CRBA and Newton-Euler (the same operations as
-/// [`metric_at`] and [`geodesic_bias`] on the same chain).
+/// `G(q)` of a metric without pose terms (its joint terms plus `w M(q)`) and, when it has a
+/// kinetic term of weight `w`, `kinetic(w, chain)` on the same chain: no frames or Jacobian are
+/// kept, the links' bodies are built in place for CRBA (and whatever `kinetic` runs on them).
+fn without_pose<R>(
+    robot: &Robot,
+    metric: &Metric,
+    q: &[f64],
+    kinetic: impl FnOnce(f64, &SpatialChain) -> R,
+) -> (JointMatrix, Option<R>) {
+    let mut g = JointMatrix::zeros(robot.dof());
+    metric.add_joint_terms(&mut g);
+    let extra = metric.kinetic_weight().map(|w| {
+        SpatialChain::with(robot, q, |chain| {
+            g.accumulate(w, &composite_rigid_body(chain));
+            kinetic(w, chain)
+        })
+    });
+    (g, extra)
+}
+
+/// `G(q)` and `b(q, qd)` of a metric without pose terms ([`without_pose`]): `b` is
+/// `w C(q, qd) qd` from Newton-Euler on the same chain (the joint terms have no `b`).
 fn terms_without_pose(
     robot: &Robot,
     metric: &Metric,
     q: &[f64],
     qd: &[f64],
 ) -> (JointMatrix, JointVector) {
-    let n = robot.dof();
-    let mut g = JointMatrix::zeros(n);
-    metric.add_joint_terms(&mut g);
-    let zero = JointVector::zeros(n);
-    let b = match metric.kinetic_weight() {
-        Some(w) => SpatialChain::with(robot, q, |chain| {
-            g.accumulate(w, &composite_rigid_body(chain));
-            zero.add_scaled(
-                w,
-                &recursive_newton_euler(chain, qd, &zero, Vector3::zeros()),
-            )
-        }),
-        None => zero,
-    };
-    (g, b)
+    let zero = JointVector::zeros(robot.dof());
+    let (g, b) = without_pose(robot, metric, q, |w, chain| {
+        zero.add_scaled(
+            w,
+            &recursive_newton_euler(chain, qd, &zero, Vector3::zeros()),
+        )
+    });
+    (g, b.unwrap_or(zero))
 }
 
 /// `Jdot qd` when the metric has pose terms.
@@ -312,15 +324,7 @@ pub fn metric_tensor(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
     if metric.pose_weights().is_some() {
         return ResidualGeometry::new(robot, metric, q).metric_tensor();
     }
-    // Without pose terms no frames are kept: the links' bodies are built in place for CRBA.
-    let mut g = JointMatrix::zeros(robot.dof());
-    metric.add_joint_terms(&mut g);
-    if let Some(w) = metric.kinetic_weight() {
-        let m =
-            crate::dynamics::SpatialChain::with(robot, q, crate::dynamics::composite_rigid_body);
-        g.accumulate(w, &m);
-    }
-    g
+    without_pose(robot, metric, q, |_, _| ()).0
 }
 
 /// `G(q)` and `b(q, qd)`; for the pose term `b = J^T W Jdot qd` (design.md section 3), for the
