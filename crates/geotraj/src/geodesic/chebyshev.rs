@@ -39,119 +39,190 @@ pub struct ChebyshevGrid {
 
 /// The interior problem `X (D^2)^T - A X D^T = G` (one column of `X` per interior node, `A`
 /// a matrix acting on the joints) reduced to `X - A X S^T = G E^T` with `E = (D^2)_int^{-1}`
-/// and `S = E D_int`, and `S^T` in real Schur form `U T U^T` (`U` orthogonal, `T` upper
-/// quasi-triangular): with `Y = X U` it reads `Y - A Y T = G E^T U`, solved column by column
-/// (a Bartels-Stewart sweep; Golub and Van Loan, *Matrix Computations*, 4th ed., §7.6.3).
+/// and `S = E D_int`, and `S^T` brought to real block-diagonal form `V Lambda V^{-1}` (its
+/// eigenvectors, real and imaginary parts side by side for a complex pair). With `Y = X V`
+/// it reads `Y - A Y Lambda = G E^T V`, whose columns decouple: `(I - lambda A) y_k = r_k`
+/// for a real eigenvalue, and `(I - lambda A) z = r_k + i r_{k+1}` with `z = y_k + i y_{k+1}`
+/// for a pair `Lambda_b = [[a, b], [-b, a]]`, `lambda = a + i b`.
+///
+/// The eigenvectors come from the real Schur form `S^T = U T U^T` (Golub and Van Loan,
+/// *Matrix Computations*, 4th ed., §7.5, §7.6.1: back substitution in `T - lambda I`). They
+/// are well conditioned (`cond(V)` 4.6 at degree 10, 8.1 at 20, 29 at 128), so nothing is
+/// lost against the Bartels-Stewart sweep on `T` (§7.6.3) that this replaces, and the
+/// sweep's coupling sums between columns (a third of the solve) are gone.
 #[derive(Clone, Debug)]
 pub struct DriftOperator {
-    /// `U^T E`, row-major: the columns of `G E^T U` are `apply(ut_e, G)`.
-    pub(crate) ut_e: Vec<f64>,
-    /// `U`, row-major: `X = Y U^T` is `apply(u, Y)`.
-    pub(crate) u: Vec<f64>,
-    /// `T`, row-major.
-    pub(crate) t: Vec<f64>,
-    /// The diagonal blocks of `T`, in order.
+    /// `V^T E`, row-major: the columns of `G E^T V` are `apply(vt_e, G)`.
+    pub(crate) vt_e: Vec<f64>,
+    /// `V^{-T}`, row-major: `X = Y V^{-1}` is `apply(v_inv_t, Y)`.
+    pub(crate) v_inv_t: Vec<f64>,
+    /// The diagonal blocks of `Lambda`, in order.
     pub(crate) blocks: Vec<DriftBlock>,
 }
 
-/// One diagonal block of the quasi-triangular `T`.
-#[derive(Clone, Copy, Debug)]
+/// One diagonal block of `Lambda`.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum DriftBlock {
-    /// A real eigenvalue `T[k][k]`.
-    Real { k: usize },
-    /// A 2 x 2 block `T_b` (rows and columns `k`, `k + 1`) with the complex pair
-    /// `lambda`, `conj(lambda)`, diagonalized as `T_b = P diag(lambda, conj lambda) P^{-1}`,
-    /// `P = [p, conj p]`. In the block's columns `Y_b - A Y_b T_b = R_b` becomes, with
-    /// `Z = Y_b P = [z, conj z]`, the one complex system `(I - lambda A) z = R_b p`, and then
-    /// `Y_b = 2 Re(z w)` with `w` the first row of `P^{-1}`.
-    Pair {
-        k: usize,
-        lambda: Complex,
-        p: [Complex; 2],
-        w: [Complex; 2],
-    },
+    /// A real eigenvalue `lambda` in column `k`.
+    Real { k: usize, lambda: f64 },
+    /// A complex pair `lambda = a + i b`, `Lambda_b = [[a, b], [-b, a]]`, in columns `k`
+    /// (real part of the eigenvector) and `k + 1` (imaginary part).
+    Pair { k: usize, lambda: Complex },
 }
 
-impl DriftBlock {
-    /// The pair block of `T_b = [[a, b], [c, d]]` (row-major); `None` when its eigenvalues are
-    /// (nearly) real, where `P` would be (nearly) singular.
-    fn pair(k: usize, a: f64, b: f64, c: f64, d: f64) -> Option<DriftBlock> {
-        let mean = 0.5 * (a + d);
-        let half = 0.5 * (a - d);
-        let disc = half * half + b * c;
-        let imag = (-disc).max(0.0).sqrt();
-        let scale = mean.abs().max(imag);
-        if !imag.is_finite() || imag <= 1e-8 * scale || b == 0.0 {
+/// `a - b`.
+fn complex_sub(a: Complex, b: Complex) -> Complex {
+    (a.0 - b.0, a.1 - b.1)
+}
+
+/// The eigenvector `x` of the upper quasi-triangular `t` (`m x m`, row-major, diagonal blocks
+/// `blocks` as `(start, size)`) for the eigenvalue `lambda` of block `index`: `x` is the
+/// eigenvector `p` of that block on its rows, zero below, and above by back substitution in
+/// `(T - lambda I) x = 0`. `None` when a diagonal block above is singular at `lambda` (a
+/// repeated eigenvalue).
+fn quasi_triangular_eigenvector(
+    t: &[f64],
+    m: usize,
+    blocks: &[(usize, usize)],
+    index: usize,
+    lambda: Complex,
+    p: [Complex; 2],
+) -> Option<Vec<Complex>> {
+    let mut x = vec![(0.0, 0.0); m];
+    let (start, size) = blocks[index];
+    let end = start + size;
+    x[start..end].copy_from_slice(&p[..size]);
+    let entry = |i: usize, j: usize| -> Complex {
+        let v = t[i * m + j];
+        if i == j {
+            (v - lambda.0, -lambda.1)
+        } else {
+            (v, 0.0)
+        }
+    };
+    for &(s, size) in blocks[..index].iter().rev() {
+        // rhs_i = -sum_{j >= s + size} T_ij x_j over the rows of this block.
+        let mut rhs = [(0.0, 0.0); 2];
+        for (r, i) in rhs.iter_mut().zip(s..s + size) {
+            for (j, &xj) in x.iter().enumerate().take(end).skip(s + size) {
+                *r = complex_sub(*r, complex_mul(entry(i, j), xj));
+            }
+        }
+        if size == 1 {
+            x[s] = complex_mul(rhs[0], complex_recip(entry(s, s)));
+        } else {
+            // [[a, b], [c, d]]^{-1} = [[d, -b], [-c, a]] / (a d - b c).
+            let (a, b, c, d) = (
+                entry(s, s),
+                entry(s, s + 1),
+                entry(s + 1, s),
+                entry(s + 1, s + 1),
+            );
+            let inv_det = complex_recip(complex_sub(complex_mul(a, d), complex_mul(b, c)));
+            x[s] = complex_mul(
+                complex_sub(complex_mul(d, rhs[0]), complex_mul(b, rhs[1])),
+                inv_det,
+            );
+            x[s + 1] = complex_mul(
+                complex_sub(complex_mul(a, rhs[1]), complex_mul(c, rhs[0])),
+                inv_det,
+            );
+        }
+        if !(x[s].0.is_finite() && x[s].1.is_finite()) {
             return None;
         }
-        let lambda = (mean, imag);
-        // T_b p = lambda p with p = (b, lambda - a).
-        let p = [(b, 0.0), (lambda.0 - a, lambda.1)];
-        // P^{-1} = [[conj p1, -conj p0], [-p1, p0]] / det, det = p0 conj p1 - conj p0 p1.
-        let conj = |z: Complex| (z.0, -z.1);
-        let det = {
-            let x = complex_mul(p[0], conj(p[1]));
-            let y = complex_mul(conj(p[0]), p[1]);
-            (x.0 - y.0, x.1 - y.1)
-        };
-        let inv_det = complex_recip(det);
-        let neg = |z: Complex| (-z.0, -z.1);
-        let w = [
-            complex_mul(conj(p[1]), inv_det),
-            complex_mul(neg(conj(p[0])), inv_det),
-        ];
-        Some(DriftBlock::Pair { k, lambda, p, w })
     }
+    Some(x)
 }
 
 impl DriftOperator {
     /// From the row-major interior blocks `e = (D^2)_int^{-1}` and `d = D_int` (`m x m`);
-    /// `None` when the Schur iteration does not converge or a 2 x 2 block's eigenvalues are
-    /// nearly real.
+    /// `None` when the Schur iteration does not converge, an eigenvalue is repeated, a
+    /// 2 x 2 block's eigenvalues are (nearly) real, or `V` cannot be inverted.
     fn new(e: &[f64], d: &[f64], m: usize) -> Option<DriftOperator> {
         use nalgebra::DMatrix;
         let e = DMatrix::from_row_slice(m, m, e);
         let d = DMatrix::from_row_slice(m, m, d);
         let st = (&e * &d).transpose();
         let scale = st.amax();
-        let (u, t) = nalgebra::linalg::Schur::try_new(st, 1e-15 * scale, 10_000)?.unpack();
+        let (u, t) = nalgebra::linalg::Schur::try_new(st.clone(), 1e-15 * scale, 10_000)?.unpack();
+        let t_rows: Vec<f64> = (0..m)
+            .flat_map(|i| (0..m).map(move |j| (i, j)))
+            .map(|(i, j)| t[(i, j)])
+            .collect();
+        let mut spans = Vec::new();
+        let mut k = 0;
+        while k < m {
+            let size = if k + 1 < m && t[(k + 1, k)].abs() > 1e-14 * scale {
+                2
+            } else {
+                1
+            };
+            spans.push((k, size));
+            k += size;
+        }
+        let mut v = DMatrix::zeros(m, m);
+        let mut blocks = Vec::with_capacity(spans.len());
+        for (index, &(k, size)) in spans.iter().enumerate() {
+            let (lambda, p) = if size == 1 {
+                ((t[(k, k)], 0.0), [(1.0, 0.0), (0.0, 0.0)])
+            } else {
+                let (a, b, c, dd) = (t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)]);
+                let mean = 0.5 * (a + dd);
+                let half = 0.5 * (a - dd);
+                let imag = (-(half * half + b * c)).max(0.0).sqrt();
+                if !imag.is_finite() || imag <= 1e-8 * mean.abs().max(imag) || b == 0.0 {
+                    return None;
+                }
+                // T_b p = lambda p with p = (b, lambda - a).
+                let lambda = (mean, imag);
+                (lambda, [(b, 0.0), (lambda.0 - a, lambda.1)])
+            };
+            let x = quasi_triangular_eigenvector(&t_rows, m, &spans, index, lambda, p)?;
+            // The eigenvector of S^T is U x, scaled to unit length.
+            let column: Vec<Complex> = (0..m)
+                .map(|i| {
+                    x.iter().enumerate().fold((0.0, 0.0), |acc, (j, xj)| {
+                        (acc.0 + u[(i, j)] * xj.0, acc.1 + u[(i, j)] * xj.1)
+                    })
+                })
+                .collect();
+            let norm = column
+                .iter()
+                .map(|z| z.0 * z.0 + z.1 * z.1)
+                .sum::<f64>()
+                .sqrt();
+            for (i, z) in column.iter().enumerate() {
+                v[(i, k)] = z.0 / norm;
+                if size == 2 {
+                    v[(i, k + 1)] = z.1 / norm;
+                }
+            }
+            blocks.push(if size == 1 {
+                DriftBlock::Real {
+                    k,
+                    lambda: lambda.0,
+                }
+            } else {
+                DriftBlock::Pair { k, lambda }
+            });
+        }
+        let v_inv = v.clone().try_inverse()?;
         let row_major = |a: &DMatrix<f64>| -> Vec<f64> {
             (0..m)
                 .flat_map(|i| (0..m).map(move |j| a[(i, j)]))
                 .collect()
         };
-        let mut blocks = Vec::new();
-        let mut k = 0;
-        while k < m {
-            if k + 1 < m && t[(k + 1, k)].abs() > 1e-14 * scale {
-                blocks.push(DriftBlock::pair(
-                    k,
-                    t[(k, k)],
-                    t[(k, k + 1)],
-                    t[(k + 1, k)],
-                    t[(k + 1, k + 1)],
-                )?);
-                k += 2;
-            } else {
-                blocks.push(DriftBlock::Real { k });
-                k += 1;
-            }
-        }
-        // The sub-diagonal outside the 2 x 2 blocks is zero.
-        let mut t = t;
-        for block in &blocks {
-            if let DriftBlock::Real { k } = *block {
-                if k + 1 < m {
-                    t[(k + 1, k)] = 0.0;
-                }
-            }
-        }
-        Some(DriftOperator {
-            ut_e: row_major(&(u.transpose() * &e)),
-            u: row_major(&u),
-            t: row_major(&t),
+        let op = DriftOperator {
+            vt_e: row_major(&(v.transpose() * &e)),
+            v_inv_t: row_major(&v_inv.transpose()),
             blocks,
-        })
+        };
+        op.vt_e
+            .iter()
+            .chain(&op.v_inv_t)
+            .all(|x| x.is_finite())
+            .then_some(op)
     }
 }
 
@@ -471,45 +542,77 @@ fn invert(a: &[f64], m: usize) -> Option<Vec<f64>> {
 mod tests {
     use super::*;
 
+    /// `a b` for row-major `m x m` matrices.
+    fn product(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
+        let mut c = vec![0.0; m * m];
+        for i in 0..m {
+            for k in 0..m {
+                let aik = a[i * m + k];
+                for j in 0..m {
+                    c[i * m + j] += aik * b[k * m + j];
+                }
+            }
+        }
+        c
+    }
+
+    /// The row-major interior block `[1..N, 1..N]` of an `(N + 1) x (N + 1)` matrix.
+    fn interior(a: &[f64], n: usize) -> Vec<f64> {
+        (1..n)
+            .flat_map(|i| (1..n).map(move |j| a[i * (n + 1) + j]))
+            .collect()
+    }
+
     #[test]
-    fn every_degree_has_a_drift_operator_whose_pairs_diagonalize_their_blocks() {
+    fn every_degree_has_a_drift_operator_that_block_diagonalizes_its_operator() {
         for degree in 2..=MAX_CACHED_DEGREE {
             let grid = ChebyshevGrid::cached(degree).unwrap();
             let op = grid
                 .drift()
                 .unwrap_or_else(|| panic!("degree {degree}: no drift operator"));
             let m = degree - 1;
+            // The stored factors give V^T = (V^T E) (D^2)_int and V^{-1} = (V^{-T})^T;
+            // V^{-1} S^T V must be the block-diagonal Lambda, S^T = D_int^T E^T.
+            let vt = product(&op.vt_e, &interior(&grid.second, degree), m);
+            let transpose =
+                |a: &[f64]| -> Vec<f64> { (0..m * m).map(|x| a[(x % m) * m + x / m]).collect() };
+            let s = product(&grid.interior_inverse, &interior(&grid.first, degree), m);
+            let lambda = product(
+                &product(&transpose(&op.v_inv_t), &transpose(&s), m),
+                &transpose(&vt),
+                m,
+            );
+            let mut expected = vec![0.0; m * m];
             let mut covered = 0;
             for block in &op.blocks {
                 match *block {
-                    DriftBlock::Real { k } => {
+                    DriftBlock::Real { k, lambda } => {
                         assert_eq!(k, covered);
+                        expected[k * m + k] = lambda;
                         covered += 1;
                     }
-                    DriftBlock::Pair { k, lambda, p, w } => {
+                    DriftBlock::Pair { k, lambda: (a, b) } => {
                         assert_eq!(k, covered);
+                        assert!(b > 0.0, "degree {degree}: pair {k} is real");
+                        expected[k * m + k] = a;
+                        expected[k * m + k + 1] = b;
+                        expected[(k + 1) * m + k] = -b;
+                        expected[(k + 1) * m + k + 1] = a;
                         covered += 2;
-                        let t = |i: usize, j: usize| (op.t[(k + i) * m + k + j], 0.0);
-                        // T_b p = lambda p, and w p = 1 (w is the first row of P^{-1}).
-                        for i in 0..2 {
-                            let tp = (0..2).fold((0.0, 0.0), |acc, j| {
-                                let x = complex_mul(t(i, j), p[j]);
-                                (acc.0 + x.0, acc.1 + x.1)
-                            });
-                            let lp = complex_mul(lambda, p[i]);
-                            let scale = lambda.0.hypot(lambda.1) * p[0].0.hypot(p[0].1).max(1.0);
-                            assert!(
-                                (tp.0 - lp.0).abs() + (tp.1 - lp.1).abs() < 1e-12 * scale,
-                                "degree {degree}, block {k}"
-                            );
-                        }
-                        let wp = complex_mul(w[0], p[0]);
-                        let wq = complex_mul(w[1], p[1]);
-                        assert!((wp.0 + wq.0 - 1.0).abs() < 1e-10 && (wp.1 + wq.1).abs() < 1e-10);
                     }
                 }
             }
             assert_eq!(covered, m, "degree {degree}");
+            // Relative to the spectral radius (the largest |lambda|, about 1 / (2 pi)).
+            let scale = expected.iter().fold(0.0_f64, |x, y| x.max(y.abs()));
+            for (i, (got, want)) in lambda.iter().zip(&expected).enumerate() {
+                assert!(
+                    (got - want).abs() < 1e-12 * scale,
+                    "degree {degree}, entry ({}, {}): {got} against {want}",
+                    i / m,
+                    i % m
+                );
+            }
         }
     }
 

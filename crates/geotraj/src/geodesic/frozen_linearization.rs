@@ -7,9 +7,9 @@
 //! coupling `A = -G^{-1} dr/dv` (that is `-2 Gamma(v, .)`, eq. 6) is the strong part: the
 //! plain collocation iteration drops it and contracts by about `|A| / pi` per step (0.2 to 0.3
 //! measured on the Panda's kinetic move); with `A` frozen at the middle of the path it
-//! contracts by 0.05 to 0.08. `A` enters exactly through the Schur form of the grid's
-//! first-derivative operator ([`super::chebyshev::DriftOperator`]) and the real Schur form of
-//! `A` itself ([`RealSchur`], one per path, shared by every grid). The position term
+//! contracts by 0.05 to 0.08. `A` enters exactly through the block-diagonal eigen form of the
+//! grid's first-derivative operator ([`super::chebyshev::DriftOperator`]) and the real Schur
+//! form of `A` itself ([`RealSchur`], one per path, shared by every grid). The position term
 //! `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it saved two
 //! iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions
 //! per solve), so it is left out. Frozen at the middle too and swept once or twice per step
@@ -20,7 +20,7 @@
 
 use super::chebyshev::{apply, DriftBlock, DriftOperator};
 use crate::linalg::real_schur::ShiftedBlocks;
-use crate::linalg::{JointMatrix, JointVector, RealSchur, MAX_JOINTS};
+use crate::linalg::{JointMatrix, JointVector, RealSchur};
 use crate::metric::{Metric, ResidualGeometry};
 use crate::robot::Robot;
 
@@ -57,17 +57,16 @@ pub(super) fn velocity_coupling(
 }
 
 /// The frozen solve on one grid: `A = Q T_A Q^T` in real Schur form (computed once per path,
-/// [`RealSchur`]) and, per diagonal block of the grid's `T`, the inverted diagonal blocks of
-/// `I - t T_A` (a real eigenvalue `t`) or `I - lambda T_A` (a pair, see [`DriftBlock`]). With
-/// `W = Q^T Y` the sweep `Y - A Y T = R` becomes `W - T_A W T = Q^T R`, whose column systems
-/// are quasi-triangular: back substitution, no factorization per eigenvalue.
+/// [`RealSchur`]) and, per eigenvalue `lambda` of the grid's operator ([`DriftOperator`]), the
+/// inverted diagonal blocks of `I - lambda T_A`. With `W = Q^T Y` each decoupled column
+/// system `(I - lambda A) y = r` becomes `(I - lambda T_A) w = Q^T r`: a quasi-triangular back
+/// substitution, no factorization per eigenvalue.
 pub(super) struct FrozenSolver {
     op: &'static DriftOperator,
     schur: RealSchur,
-    /// `T_A^T` and `Q^T`, whose rows combine into `T_A x` and `Q x` in loops that vectorize.
-    t_transpose: JointMatrix,
+    /// `Q^T`, whose rows combine into `Q x` in a loop that vectorizes.
     q_transpose: JointMatrix,
-    /// Per block of the grid's `T`, in order.
+    /// Per block of the grid's `Lambda`, in order.
     shifts: Vec<ShiftedBlocks>,
 }
 
@@ -75,19 +74,17 @@ impl FrozenSolver {
     /// The solver for the coupling `A = Q T_A Q^T` (`schur`) on the grid of `op`; `None` when
     /// `I - lambda A` is singular for an eigenvalue `lambda` of the grid's operator.
     pub(super) fn new(op: &'static DriftOperator, schur: &RealSchur) -> Option<FrozenSolver> {
-        let m = op.u.len().isqrt();
         let shifts = op
             .blocks
             .iter()
             .map(|block| match *block {
-                DriftBlock::Real { k } => schur.shifted((op.t[k * m + k], 0.0)),
+                DriftBlock::Real { lambda, .. } => schur.shifted((lambda, 0.0)),
                 DriftBlock::Pair { lambda, .. } => schur.shifted(lambda),
             })
             .collect::<Option<Vec<_>>>()?;
         Some(FrozenSolver {
             op,
             schur: schur.clone(),
-            t_transpose: schur.t().transpose(),
             q_transpose: schur.q().transpose(),
             shifts,
         })
@@ -101,56 +98,24 @@ impl FrozenSolver {
         work: &mut [JointVector],
         out: &mut [JointVector],
     ) {
-        let m = g.len();
         let op = self.op;
         let q = self.schur.q();
-        // Columns of Q^T G E^T U.
-        apply(&op.ut_e, g, work);
+        // W = Q^T G E^T V.
+        apply(&op.vt_e, g, work);
         for w in work.iter_mut() {
             *w = q.transpose_mul_vector(w);
         }
-        // Column `col` of W T_A T before column `k` is solved: T_A sum_{j < k} W_j T[j][col].
-        let coupled = |w: &[JointVector], k: usize, col: usize| -> JointVector {
-            let mut s = JointVector::zeros(w[0].len());
-            for (j, wj) in w.iter().enumerate().take(k) {
-                s.accumulate(op.t[j * m + col], wj);
-            }
-            self.t_transpose.transpose_mul_vector(&s)
-        };
         for (block, shift) in op.blocks.iter().zip(&self.shifts) {
             match *block {
-                DriftBlock::Real { k } => {
-                    let mut h = coupled(work, k, k);
-                    h.accumulate(1.0, &work[k]);
-                    self.schur.solve_shifted_real(shift, &mut h);
-                    work[k] = h;
-                }
-                DriftBlock::Pair { k, p, w, .. } => {
-                    let mut h0 = coupled(work, k, k);
-                    h0.accumulate(1.0, &work[k]);
-                    let mut h1 = coupled(work, k, k + 1);
-                    h1.accumulate(1.0, &work[k + 1]);
-                    // z = (I - lambda T_A)^{-1} (h0 p0 + h1 p1).
-                    let n = h0.len();
-                    let mut zr = [0.0; MAX_JOINTS];
-                    let mut zi = [0.0; MAX_JOINTS];
-                    for i in 0..n {
-                        zr[i] = h0[i] * p[0].0 + h1[i] * p[1].0;
-                        zi[i] = h0[i] * p[0].1 + h1[i] * p[1].1;
-                    }
-                    self.schur.solve_shifted(shift, &mut zr[..n], &mut zi[..n]);
-                    // W_b = 2 Re(z w).
-                    for (c, wc) in w.iter().enumerate() {
-                        let y = &mut work[k + c];
-                        for i in 0..n {
-                            y[i] = 2.0 * (zr[i] * wc.0 - zi[i] * wc.1);
-                        }
-                    }
+                DriftBlock::Real { k, .. } => self.schur.solve_shifted_real(shift, &mut work[k]),
+                DriftBlock::Pair { k, .. } => {
+                    let (re, im) = work[k..].split_at_mut(1);
+                    self.schur.solve_shifted(shift, &mut re[0], &mut im[0]);
                 }
             }
         }
-        // X = Q W U^T.
-        apply(&op.u, work, out);
+        // X = Q W V^{-1}.
+        apply(&op.v_inv_t, work, out);
         for x in out.iter_mut() {
             *x = self.q_transpose.transpose_mul_vector(x);
         }
