@@ -8,8 +8,7 @@
 //! ([`crate::metric::geodesic_residual`]).
 
 use super::spatial::{Force, Motion};
-use super::spatial_inertia::RigidBody;
-use crate::linalg::sin_cos::sin_cos;
+use crate::linalg::lanes::{F64x2, Lanes, Vec3};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::robot::{JointStep, MassDistribution, Robot};
 use nalgebra::{Matrix3, Rotation3, Vector3};
@@ -28,8 +27,8 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 ///
 /// Forward pass with `v_0 = 0` and `a_0 = [0; -R_0^T gravity]` in the base frame (§5.3):
 /// `v_i = ^iX v_{i-1} + S_i qd_i`, `a_i = ^iX a_{i-1} + S_i qdd_i + v_i x S_i qd_i` (eqs. 5.7,
-/// 5.8) and `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9) by [`RigidBody::net_force`] with the
-/// link's constant centre of mass and central inertia. Backward pass:
+/// 5.8) and `f_i = I_i a_i + v_i x* I_i v_i` (eq. 5.9, [`net_force`]) with the link's constant
+/// centre of mass and central inertia. Backward pass:
 /// `tau_i = S_i^T F_i` and `F_{lambda(i)} += ^{lambda(i)}X_i^* F_i` (eqs. 5.10, 5.11), where a
 /// joint about `z` has `S_i = [e_z; 0]` (Table 4.1), so `tau_i = n_z` and
 /// `v x S qd = [w x e_z; v x e_z] qd`. No allocation.
@@ -48,36 +47,159 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
         q.len() == n && qd.len() == n && (!ACCELERATION || qdd.len() == n),
         "newton_euler_in_link_frames: lengths"
     );
+    let tau = newton_euler_in_lanes::<f64, ACCELERATION>(robot, q, qd, qdd, gravity);
+    JointVector::from_fn(n, |i| tau[i])
+}
+
+/// [`newton_euler_in_link_frames`] of two states at once, `q[k], qd[k], qdd[k]` for `k = 0, 1`,
+/// in the two lanes of [`F64x2`]: the same operations, in the same order, on both (about the
+/// cost of one evaluation where the compiler pairs them).
+///
+/// # Panics
+/// As [`newton_euler_in_link_frames`], for either state.
+pub(crate) fn newton_euler_in_link_frames_pair<const ACCELERATION: bool>(
+    robot: &Robot,
+    q: [&[f64]; 2],
+    qd: [&[f64]; 2],
+    qdd: [&[f64]; 2],
+    gravity: Vector3<f64>,
+) -> [JointVector; 2] {
+    let n = robot.dof();
+    let fits = |x: [&[f64]; 2]| x[0].len() == n && x[1].len() == n;
+    assert!(
+        fits(q) && fits(qd) && (!ACCELERATION || fits(qdd)),
+        "newton_euler_in_link_frames_pair: lengths"
+    );
+    let interleave = |x: [&[f64]; 2], used: bool| -> [F64x2; MAX_JOINTS] {
+        let mut out = [F64x2([0.0; 2]); MAX_JOINTS];
+        if used {
+            for (i, o) in out.iter_mut().enumerate().take(n) {
+                *o = F64x2([x[0][i], x[1][i]]);
+            }
+        }
+        out
+    };
+    let (q, qd, qdd) = (
+        interleave(q, true),
+        interleave(qd, true),
+        interleave(qdd, ACCELERATION),
+    );
+    let tau =
+        newton_euler_in_lanes::<F64x2, ACCELERATION>(robot, &q[..n], &qd[..n], &qdd[..n], gravity);
+    [0, 1].map(|k| JointVector::from_fn(n, |i| tau[i].0[k]))
+}
+
+/// A spatial motion vector in lanes ([`Motion`] of one or two evaluations).
+#[derive(Clone, Copy)]
+struct MotionLanes<L> {
+    angular: Vec3<L>,
+    linear: Vec3<L>,
+}
+
+/// A spatial force vector in lanes ([`Force`] of one or two evaluations).
+#[derive(Clone, Copy)]
+struct ForceLanes<L> {
+    moment: Vec3<L>,
+    force: Vec3<L>,
+}
+
+impl<L: Lanes> MotionLanes<L> {
+    #[inline(always)]
+    fn lane(&self, i: usize) -> Motion {
+        Motion {
+            angular: self.angular.lane(i),
+            linear: self.linear.lane(i),
+        }
+    }
+
+    #[inline(always)]
+    fn with_lane(self, i: usize, m: &Motion) -> MotionLanes<L> {
+        MotionLanes {
+            angular: self.angular.with_lane(i, &m.angular),
+            linear: self.linear.with_lane(i, &m.linear),
+        }
+    }
+}
+
+impl<L: Lanes> ForceLanes<L> {
+    #[inline(always)]
+    fn zero() -> ForceLanes<L> {
+        ForceLanes {
+            moment: Vec3::zeros(),
+            force: Vec3::zeros(),
+        }
+    }
+}
+
+/// The net force `I a + v x* I v` (eq. 5.9) on a link of constant mass properties (mass,
+/// centre of mass `c` and central inertia `I_c` in its own frame: the ten parameters of its
+/// spatial inertia, eq. 2.63) moving with `v = [w; v_O]`, `a = [w'; a_O]`: by Newton's and
+/// Euler's equations about the centre of mass, `a_c = a_O + w' x c + w x (v_O + w x c)`,
+/// `F = m a_c` and the moment `I_c w' + w x (I_c w) + c x F` about the origin (as
+/// [`super::spatial_inertia::RigidBody::net_force`]).
+#[inline(always)]
+fn net_force<L: Lanes>(
+    body: &MassDistribution,
+    v: &MotionLanes<L>,
+    a: &MotionLanes<L>,
+) -> ForceLanes<L> {
+    let c = &body.center_of_mass;
+    let (w, w_dot) = (&v.angular, &a.angular);
+    let v_c = v.linear + w.cross_constant(c);
+    let force = (a.linear + w_dot.cross_constant(c) + w.cross(&v_c)).scaled(body.mass);
+    ForceLanes {
+        moment: w_dot.transformed(&body.inertia)
+            + w.cross(&w.transformed(&body.inertia))
+            + Vec3::constant_cross(c, &force),
+        force,
+    }
+}
+
+/// The recursion of [`newton_euler_in_link_frames`] on one evaluation (`L = f64`) or two in
+/// lanes; `q`, `qd` (and `qdd`) hold `robot.dof()` values, which the callers check.
+#[inline(always)]
+fn newton_euler_in_lanes<L: Lanes, const ACCELERATION: bool>(
+    robot: &Robot,
+    q: &[L],
+    qd: &[L],
+    qdd: &[L],
+    gravity: Vector3<f64>,
+) -> [L; MAX_JOINTS] {
+    let n = robot.dof();
     let steps = robot.joint_steps();
     let bodies = &robot.mass_distributions()[1..];
-    let mut v = Motion::zero();
-    let mut a = Motion {
-        angular: Vector3::zeros(),
-        linear: robot.base().rotation.matrix().tr_mul(&-gravity),
+    let zero = L::splat(0.0);
+    let mut v = MotionLanes {
+        angular: Vec3::zeros(),
+        linear: Vec3::zeros(),
+    };
+    let mut a = MotionLanes {
+        angular: Vec3::zeros(),
+        linear: Vec3::splat(&robot.base().rotation.matrix().tr_mul(&-gravity)),
     };
     // `(sin q_i, cos q_i)` of the joints about `z`, for the backward pass.
-    let mut turn = [(0.0, 1.0); MAX_JOINTS];
-    let mut f = [Force::zero(); MAX_JOINTS];
+    let mut turn = [(zero, L::splat(1.0)); MAX_JOINTS];
+    let mut f = [ForceLanes::zero(); MAX_JOINTS];
     let mut first = 0;
     if n > 0 && steps[0].about_z && steps[0].revolute() {
         // The first link from the base at rest: the loop's step below with `v_0 = 0` and
         // `a_0 = [0; a_0]`, without its products of zeros: `v_1 = [e_z qd; 0]` and
         // `a_1 = [e_z qdd; R^T a_0]`.
-        let (s, c) = sin_cos(q[0]);
+        let (s, c) = q[0].sin_cos();
         turn[0] = (s, c);
         let linear = if gravity == Vector3::zeros() {
             // `C qd` and the kinetic residual: the base does not accelerate.
-            Vector3::zeros()
+            Vec3::zeros()
         } else {
             let [g] = steps[0].origin.rotate_inverse([a.linear]);
-            Vector3::new(c * g.x + s * g.y, c * g.y - s * g.x, g.z)
+            Vec3::new(c * g.x + s * g.y, c * g.y - s * g.x, g.z)
         };
         v.angular.z = qd[0];
-        a = Motion {
-            angular: Vector3::new(0.0, 0.0, if ACCELERATION { qdd[0] } else { 0.0 }),
+        a = MotionLanes {
+            angular: Vec3::new(zero, zero, if ACCELERATION { qdd[0] } else { zero }),
             linear,
         };
-        f[0] = link_body(&bodies[0]).net_force(&v, &a);
+        f[0] = net_force(&bodies[0], &v, &a);
         first = 1;
     }
     for i in first..n {
@@ -90,48 +212,58 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
             step.origin.shift_motion(&a.angular, &a.linear),
         ]);
         let qd_i = qd[i];
-        let qdd_i = if ACCELERATION { qdd[i] } else { 0.0 };
+        let qdd_i = if ACCELERATION { qdd[i] } else { zero };
         if step.about_z && step.revolute() {
             // Through RotZ(q): `R_q^T u = (c u_x + s u_y, c u_y - s u_x, u_z)`.
-            let (s, c) = sin_cos(q[i]);
+            let (s, c) = q[i].sin_cos();
             turn[i] = (s, c);
             let [w, lin, w_dot, lin_dot] = [w, lin, w_dot, lin_dot]
-                .map(|u| Vector3::new(c * u.x + s * u.y, c * u.y - s * u.x, u.z));
+                .map(|u| Vec3::new(c * u.x + s * u.y, c * u.y - s * u.x, u.z));
             // S = [e_z; 0]: v_i = v + e_z qd, and v x S qd = [w x e_z; lin x e_z] qd.
-            v = Motion {
-                angular: Vector3::new(w.x, w.y, w.z + qd_i),
+            v = MotionLanes {
+                angular: Vec3::new(w.x, w.y, w.z + qd_i),
                 linear: lin,
             };
-            a = Motion {
-                angular: Vector3::new(w_dot.x + w.y * qd_i, w_dot.y - w.x * qd_i, w_dot.z + qdd_i),
-                linear: Vector3::new(
+            a = MotionLanes {
+                angular: Vec3::new(w_dot.x + w.y * qd_i, w_dot.y - w.x * qd_i, w_dot.z + qdd_i),
+                linear: Vec3::new(
                     lin_dot.x + lin.y * qd_i,
                     lin_dot.y - lin.x * qd_i,
                     lin_dot.z,
                 ),
             };
         } else {
-            (v, a) = through_joint_motion(
-                step,
-                q[i],
-                qd_i,
-                qdd_i,
-                &Motion {
-                    angular: w,
-                    linear: lin,
-                },
-                &Motion {
-                    angular: w_dot,
-                    linear: lin_dot,
-                },
-            );
+            // Lane by lane, through the joint's general motion.
+            let joint_v = MotionLanes {
+                angular: w,
+                linear: lin,
+            };
+            let joint_a = MotionLanes {
+                angular: w_dot,
+                linear: lin_dot,
+            };
+            for k in 0..L::WIDTH {
+                let (vk, ak) = through_joint_motion(
+                    step,
+                    q[i].lane(k),
+                    qd_i.lane(k),
+                    qdd_i.lane(k),
+                    &joint_v.lane(k),
+                    &joint_a.lane(k),
+                );
+                v = v.with_lane(k, &vk);
+                a = a.with_lane(k, &ak);
+            }
         }
-        f[i] = link_body(&bodies[i]).net_force(&v, &a);
+        f[i] = net_force(&bodies[i], &v, &a);
     }
-    let mut tau = JointVector::zeros(n);
-    let mut transmitted = Force::zero();
+    let mut tau = [zero; MAX_JOINTS];
+    let mut transmitted = ForceLanes::zero();
     for i in (0..n).rev() {
-        transmitted += f[i];
+        transmitted = ForceLanes {
+            moment: transmitted.moment + f[i].moment,
+            force: transmitted.force + f[i].force,
+        };
         let step = &steps[i];
         // Back through the joint's motion, into the joint frame.
         let (moment, force) = if step.about_z && step.revolute() {
@@ -139,35 +271,33 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
             // `R_q u = (c u_x - s u_y, s u_x + c u_y, u_z)`.
             let (s, c) = turn[i];
             let [moment, force] = [transmitted.moment, transmitted.force]
-                .map(|u| Vector3::new(c * u.x - s * u.y, s * u.x + c * u.y, u.z));
+                .map(|u| Vec3::new(c * u.x - s * u.y, s * u.x + c * u.y, u.z));
             (moment, force)
         } else {
-            let (tau_i, f) = back_through_joint_motion(step, q[i], &transmitted);
-            tau[i] = tau_i;
-            (f.moment, f.force)
+            let (mut moment, mut force) = (transmitted.moment, transmitted.force);
+            for k in 0..L::WIDTH {
+                let single = Force {
+                    moment: transmitted.moment.lane(k),
+                    force: transmitted.force.lane(k),
+                };
+                let (tau_k, back) = back_through_joint_motion(step, q[i].lane(k), &single);
+                tau[i] = tau[i].with_lane(k, tau_k);
+                moment = moment.with_lane(k, &back.moment);
+                force = force.with_lane(k, &back.force);
+            }
+            (moment, force)
         };
         if i == 0 {
             break;
         }
         // Through the joint origin, into the parent: `^{lambda(i)}X_j^*`.
         let [moment, force] = step.origin.rotate([moment, force]);
-        transmitted = Force {
+        transmitted = ForceLanes {
             moment: step.origin.shift_force(&moment, &force),
             force,
         };
     }
     tau
-}
-
-/// A link's constant mass properties in its own frame: mass, centre of mass and the
-/// rotational inertia about it, the ten parameters of its spatial inertia (eq. 2.63).
-#[inline(always)]
-fn link_body(body: &MassDistribution) -> RigidBody {
-    RigidBody {
-        mass: body.mass,
-        center_of_mass: body.center_of_mass,
-        central: body.inertia,
-    }
 }
 
 /// The forward step through a joint that is not a revolute joint about `z` (kept out of the
@@ -357,6 +487,67 @@ mod tests {
                     "{}: {got:?} vs {expected:?}",
                     robot.name()
                 );
+            }
+        }
+    }
+
+    fn pair(x: &[Vec<f64>; 2]) -> [&[f64]; 2] {
+        [x[0].as_slice(), x[1].as_slice()]
+    }
+
+    #[test]
+    fn pairs_equal_two_single_evaluations() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(0x2a17);
+        let gravity = Vector3::new(0.3, -0.2, -9.81);
+        for robot in [mixed_chain(), mixed_chain_from_a_slanted_joint(), panda()] {
+            let n = robot.dof();
+            for trial in 0..200 {
+                let mut state = || -> [Vec<f64>; 2] {
+                    // Angles up to 4 rad, and (one trial in ten) exactly 0 or tiny.
+                    [0, 1].map(|_| {
+                        (0..n)
+                            .map(|_| match trial % 10 {
+                                0 => 0.0,
+                                1 => rng.random_range(-1e-9..1e-9),
+                                _ => rng.random_range(-4.0..4.0),
+                            })
+                            .collect()
+                    })
+                };
+                let (q, qd, qdd) = (state(), state(), state());
+                for g in [gravity, Vector3::zeros()] {
+                    let both = newton_euler_in_link_frames_pair::<true>(
+                        &robot,
+                        pair(&q),
+                        pair(&qd),
+                        pair(&qdd),
+                        g,
+                    );
+                    let without = newton_euler_in_link_frames_pair::<false>(
+                        &robot,
+                        pair(&q),
+                        pair(&qd),
+                        [&[], &[]],
+                        g,
+                    );
+                    for k in 0..2 {
+                        let one =
+                            newton_euler_in_link_frames::<true>(&robot, &q[k], &qd[k], &qdd[k], g);
+                        let one_without =
+                            newton_euler_in_link_frames::<false>(&robot, &q[k], &qd[k], &[], g);
+                        for (got, expected) in [(&both[k], &one), (&without[k], &one_without)] {
+                            // The same operations in the same order: equal but for the last
+                            // bits of sin and cos at |q| < 2^-27.
+                            let err = got.sub(expected).max_abs();
+                            assert!(
+                                err <= 1e-14 * expected.max_abs().max(1.0),
+                                "{}: lane {k}: {got:?} vs {expected:?}",
+                                robot.name()
+                            );
+                        }
+                    }
+                }
             }
         }
     }

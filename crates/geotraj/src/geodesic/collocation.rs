@@ -35,7 +35,9 @@ use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
 use crate::linalg::spd_inverse::spd_inverse;
 use crate::linalg::{JointMatrix, JointVector, RealSchur};
-use crate::metric::{geodesic_residual, metric_tensor, Metric, MetricFactor};
+use crate::metric::{
+    geodesic_residual, geodesic_residual_pair, metric_tensor, Metric, MetricFactor,
+};
 use crate::robot::Robot;
 
 /// Options of the collocation solve.
@@ -496,9 +498,29 @@ impl<'a> Stage<'a> {
         }
         self.grid.differentiate(&self.q, &mut self.v);
         self.grid.second_derivative(&self.q, &mut self.a);
-        for i in 1..n {
-            let r = geodesic_residual(self.robot, self.metric, &self.q[i], &self.v[i], &self.a[i]);
-            self.da[i - 1] = self.inverse[i].transpose_mul_vector(&r).scaled(-1.0);
+        // Two nodes at a time (one paired Newton-Euler pass for the kinetic term), the last
+        // alone when the count is odd.
+        let mut i = 1;
+        while i < n {
+            if i + 1 < n {
+                let (q, v, a) = (&self.q, &self.v, &self.a);
+                let r = geodesic_residual_pair(
+                    self.robot,
+                    self.metric,
+                    [&q[i], &q[i + 1]],
+                    [&v[i], &v[i + 1]],
+                    [&a[i], &a[i + 1]],
+                );
+                for (k, r) in r.iter().enumerate() {
+                    self.da[i - 1 + k] = self.inverse[i + k].transpose_mul_vector(r).scaled(-1.0);
+                }
+                i += 2;
+            } else {
+                let r =
+                    geodesic_residual(self.robot, self.metric, &self.q[i], &self.v[i], &self.a[i]);
+                self.da[i - 1] = self.inverse[i].transpose_mul_vector(&r).scaled(-1.0);
+                i += 1;
+            }
         }
         self.evaluations += n - 1;
         match &self.frozen {

@@ -5,6 +5,7 @@ pub mod cholesky;
 pub mod complex;
 pub mod joint_matrix;
 pub mod joint_vector;
+pub(crate) mod lanes;
 pub mod lu;
 pub mod real_schur;
 pub(crate) mod sin_cos;

@@ -14,6 +14,8 @@
 //! Sun Microsystems, Inc. business. Permission to use, copy, modify, and distribute this
 //! software is freely granted, provided that this notice is preserved."
 
+use super::lanes::{F64x2, Lanes};
+
 /// Largest `|x|` reduced here (larger values go to libm): small enough that `n pi/2`'s first
 /// part is exact (`n < 2^20`), and far beyond any joint angle.
 pub const REDUCTION_BOUND: f64 = 1e5;
@@ -74,6 +76,53 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// [`sin_cos`] of two angles at once, lane by lane (each operation on both, so the compiler
+/// can pair them in one vector register): the medium-case reduction with `pi/2`'s first part
+/// for both (for `|x| <= pi/4` it gives `n = 0`, `r = x` and no tail, the small case), then the
+/// kernels and the quadrant's signs. An angle that needs more of the reduction (cancellation
+/// near a multiple of `pi/2`), that is beyond [`REDUCTION_BOUND`] or not finite sends both to
+/// [`sin_cos`]. Equal to [`sin_cos`] but for `|x| < 2^-27`, where it gives the kernels' value,
+/// within half an ulp of `(x, 1)`.
+#[inline(always)]
+pub fn sin_cos_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    let exponent = |y: f64| ((y.to_bits() >> 52) & 0x7ff) as i32;
+    let in_range = |x: f64| x.abs() <= REDUCTION_BOUND;
+    if !(in_range(x[0]) && in_range(x[1])) {
+        return single_sin_cos_pair(x);
+    }
+    let xl = F64x2(x);
+    let f = (xl * std::f64::consts::FRAC_2_PI + F64x2::splat(TO_INT)) - F64x2::splat(TO_INT);
+    let r = xl - f * PIO2_1;
+    let w = f * PIO2_1T;
+    let y = r - w;
+    if exponent(x[0]) - exponent(y.0[0]) > 16 || exponent(x[1]) - exponent(y.0[1]) > 16 {
+        return single_sin_cos_pair(x);
+    }
+    let tail = (r - y) - w;
+    let (s, c) = (kernel_sin(y, tail), kernel_cos(y, tail));
+    let mut out = ([0.0; 2], [0.0; 2]);
+    for i in 0..2 {
+        let n = f.0[i] as i32;
+        // n odd swaps sin and cos; sin is negated for n = 2, 3 and cos for n = 1, 2 (mod 4).
+        let (si, ci) = if n & 1 == 0 {
+            (s.0[i], c.0[i])
+        } else {
+            (c.0[i], s.0[i])
+        };
+        out.0[i] = if n & 2 == 0 { si } else { -si };
+        out.1[i] = if (n + 1) & 2 == 0 { ci } else { -ci };
+    }
+    out
+}
+
+/// [`sin_cos_pair`] by two calls of [`sin_cos`], kept out of line.
+#[cold]
+#[inline(never)]
+fn single_sin_cos_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    let (a, b) = (sin_cos(x[0]), sin_cos(x[1]));
+    ([a.0, b.0], [a.1, b.1])
+}
+
 /// [`f64::sin_cos`], kept out of line: large and non-finite angles are rare.
 #[cold]
 #[inline(never)]
@@ -115,24 +164,26 @@ fn reduce(x: f64) -> (i32, f64, f64) {
 /// `sin(x + y)` for `|x| <= ~pi/4` and a tail `|y|` below half an ulp of `x` (fdlibm's
 /// `__kernel_sin`).
 #[inline(always)]
-fn kernel_sin(x: f64, y: f64) -> f64 {
+fn kernel_sin<L: Lanes>(x: L, y: L) -> L {
     let z = x * x;
     let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+    let r = L::splat(S2) + z * (L::splat(S3) + z * S4) + z * w * (L::splat(S5) + z * S6);
     let v = z * x;
-    x - ((z * (0.5 * y - v * r) - y) - v * S1)
+    x - ((z * (y * 0.5 - v * r) - y) - v * S1)
 }
 
 /// `cos(x + y)` for `|x| <= ~pi/4` and a tail `|y|` below half an ulp of `x` (fdlibm's
 /// `__kernel_cos`).
 #[inline(always)]
-fn kernel_cos(x: f64, y: f64) -> f64 {
+fn kernel_cos<L: Lanes>(x: L, y: L) -> L {
     let z = x * x;
     let w = z * z;
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + (z * r - x * y))
+    let r = z * (L::splat(C1) + z * (L::splat(C2) + z * C3))
+        + w * w * (L::splat(C4) + z * (L::splat(C5) + z * C6));
+    let hz = z * 0.5;
+    let one = L::splat(1.0);
+    let w = one - hz;
+    w + (((one - w) - hz) + (z * r - x * y))
 }
 
 #[cfg(test)]
@@ -177,6 +228,52 @@ mod tests {
             worst = worst.max(ulps(s, es)).max(ulps(c, ec));
         }
         assert!(worst <= 1.0, "worst {worst} ulp");
+    }
+
+    #[test]
+    fn pairs_equal_single_angles() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(0x9a12);
+        let mut angles: Vec<f64> = (0..200_000)
+            .map(|k| match k % 3 {
+                0 => rng.random_range(-2.0 * PI..2.0 * PI),
+                1 => rng.random_range(-1e3..1e3),
+                _ => rng.random_range(-1e-6..1e-6),
+            })
+            .collect();
+        // Multiples of pi/2 and their neighbours (the fallback), the bound, beyond it and
+        // non-finite values.
+        for k in -8..=8 {
+            let x = k as f64 * FRAC_PI_2;
+            angles.extend([x, f64::from_bits(x.to_bits() + 1), FRAC_PI_4 * k as f64]);
+        }
+        angles.extend([
+            REDUCTION_BOUND,
+            -1e6,
+            1e-300,
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+        ]);
+        for pair in angles.chunks_exact(2) {
+            let (s, c) = sin_cos_pair([pair[0], pair[1]]);
+            for i in 0..2 {
+                let (es, ec) = sin_cos(pair[i]);
+                if es.is_nan() {
+                    assert!(s[i].is_nan() && c[i].is_nan());
+                    continue;
+                }
+                if pair[i].abs() < 7.450_580_596_923_828e-9 {
+                    assert!(
+                        ulps(s[i], es) <= 0.5 && ulps(c[i], ec) <= 0.5,
+                        "{:e}",
+                        pair[i]
+                    );
+                } else {
+                    assert_eq!((s[i], c[i]), (es, ec), "{:e}", pair[i]);
+                }
+            }
+        }
     }
 
     #[test]

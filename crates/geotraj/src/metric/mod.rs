@@ -11,6 +11,7 @@ mod residual;
 pub use christoffel::{christoffel_symbols, metric_tensor_derivative, Christoffel};
 pub use joint::JointMetric;
 pub use pose::PoseMetric;
+pub(crate) use residual::geodesic_residual_pair;
 pub use residual::{geodesic_residual, ResidualGeometry};
 
 use crate::dynamics::{

@@ -5,7 +5,8 @@
 
 use super::{weighted_jt, Metric, MetricTerm, PoseWeights};
 use crate::dynamics::{
-    composite_rigid_body, newton_euler_in_link_frames, recursive_newton_euler, SpatialChain,
+    composite_rigid_body, newton_euler_in_link_frames, newton_euler_in_link_frames_pair,
+    recursive_newton_euler, SpatialChain,
 };
 use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames, Jacobian};
 use crate::linalg::{JointMatrix, JointVector};
@@ -141,6 +142,34 @@ pub fn geodesic_residual(
     r
 }
 
+/// [`geodesic_residual`] at two states `(q[k], qd[k], qdd[k])`, `k = 0, 1`. Without pose terms
+/// the kinetic term of both comes from one Newton-Euler pass in paired lanes
+/// ([`newton_euler_in_link_frames_pair`]: the same operations on both states, at about the
+/// cost of one); with pose terms, or without a kinetic term, it is two evaluations.
+///
+/// # Panics
+/// As [`geodesic_residual`], for either state.
+pub(crate) fn geodesic_residual_pair(
+    robot: &Robot,
+    metric: &Metric,
+    q: [&[f64]; 2],
+    qd: [&[f64]; 2],
+    qdd: [&[f64]; 2],
+) -> [JointVector; 2] {
+    let weight = match metric.kinetic_weight() {
+        Some(w) if metric.pose_weights().is_none() => w,
+        _ => return [0, 1].map(|k| geodesic_residual(robot, metric, q[k], qd[k], qdd[k])),
+    };
+    let mut r = newton_euler_in_link_frames_pair::<true>(robot, q, qd, qdd, Vector3::zeros());
+    for (rk, qdd) in r.iter_mut().zip(qdd) {
+        if weight != 1.0 {
+            *rk = rk.scaled(weight);
+        }
+        add_joint_terms(metric, qdd, rk);
+    }
+    r
+}
+
 /// `r += K qdd` for the joint terms of `metric` (weights included).
 #[inline(always)]
 fn add_joint_terms(metric: &Metric, qdd: &[f64], r: &mut JointVector) {
@@ -222,6 +251,48 @@ mod tests {
             );
             let geometry = ResidualGeometry::new(&robot, &metric, &q).residual(&qd, &qdd);
             assert!(geometry.sub(&got).max_abs() < 1e-12 * scale);
+        }
+    }
+
+    /// The paired residual equals two single ones for every kind of metric: kinetic alone
+    /// (paired lanes), kinetic with joint terms, and with pose terms (two evaluations).
+    #[test]
+    fn the_paired_residual_equals_two_single_ones() {
+        let robot = panda();
+        let n = robot.dof();
+        let q = [
+            [0.3, -0.7, 0.4, -2.1, 0.2, 1.4, -0.6],
+            [-1.2, 0.5, 2.2, -0.4, 3.1, -2.6, 0.0],
+        ];
+        let qd = [
+            [0.5, -0.3, 0.8, 0.2, -0.9, 0.4, 1.1],
+            [-0.2, 0.7, -1.3, 0.6, 0.1, -0.5, 0.9],
+        ];
+        let qdd = [
+            [-0.4, 1.2, 0.3, -0.8, 0.6, -1.5, 0.9],
+            [1.1, -0.6, 0.2, 0.4, -1.9, 0.8, -0.3],
+        ];
+        for metric in [
+            Metric::kinetic(),
+            Metric::joint(n).plus(2.5, MetricTerm::Kinetic),
+            Metric::pose(1.0).plus(0.1, MetricTerm::Kinetic),
+            Metric::joint(n),
+        ] {
+            let both = geodesic_residual_pair(
+                &robot,
+                &metric,
+                [&q[0], &q[1]],
+                [&qd[0], &qd[1]],
+                [&qdd[0], &qdd[1]],
+            );
+            for k in 0..2 {
+                let one = geodesic_residual(&robot, &metric, &q[k], &qd[k], &qdd[k]);
+                assert!(
+                    both[k].sub(&one).max_abs() <= 1e-14 * one.max_abs(),
+                    "lane {k}: {:?} vs {one:?}",
+                    both[k]
+                );
+            }
         }
     }
 }

@@ -3,6 +3,7 @@
 //! per joint.
 
 use super::{Joint, JointKind};
+use crate::linalg::lanes::{Lanes, Vec3};
 use crate::linalg::sin_cos::sin_cos;
 use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, UnitVector3, Vector3};
 
@@ -82,21 +83,17 @@ impl Placement {
     /// `v + w x t`: the velocity `v` of the parent's origin carried to the placed frame's origin
     /// on a body turning at `w` (parent coordinates), skipping the zero entries of `t`: the
     /// translation part of a motion transform (Featherstone 2008, eq. 2.24, `v - r x w` with
-    /// `r = t`).
+    /// `r = t`). For one evaluation or two in lanes ([`Lanes`]).
     #[inline(always)]
-    pub(crate) fn shift_motion(&self, w: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    pub(crate) fn shift_motion<L: Lanes>(&self, w: &Vec3<L>, v: &Vec3<L>) -> Vec3<L> {
         // w x (d e_x) = d (0, w_z, -w_y), w x (d e_y) = d (-w_z, 0, w_x),
         // w x (d e_z) = d (w_y, -w_x, 0).
         match self.sparsity {
             PlacementTranslation::Zero => *v,
-            PlacementTranslation::Axis { k: 0, d } => {
-                Vector3::new(v.x, v.y + w.z * d, v.z - w.y * d)
-            }
-            PlacementTranslation::Axis { k: 1, d } => {
-                Vector3::new(v.x - w.z * d, v.y, v.z + w.x * d)
-            }
-            PlacementTranslation::Axis { d, .. } => Vector3::new(v.x + w.y * d, v.y - w.x * d, v.z),
-            PlacementTranslation::General => v + w.cross(&self.translation),
+            PlacementTranslation::Axis { k: 0, d } => Vec3::new(v.x, v.y + w.z * d, v.z - w.y * d),
+            PlacementTranslation::Axis { k: 1, d } => Vec3::new(v.x - w.z * d, v.y, v.z + w.x * d),
+            PlacementTranslation::Axis { d, .. } => Vec3::new(v.x + w.y * d, v.y - w.x * d, v.z),
+            PlacementTranslation::General => *v + w.cross_constant(&self.translation),
         }
     }
 
@@ -104,19 +101,15 @@ impl Placement {
     /// about the parent's origin (parent coordinates), skipping the zero entries of `t`: the
     /// translation part of a force transform (Featherstone 2008, eq. 2.25).
     #[inline(always)]
-    pub(crate) fn shift_force(&self, n: &Vector3<f64>, f: &Vector3<f64>) -> Vector3<f64> {
+    pub(crate) fn shift_force<L: Lanes>(&self, n: &Vec3<L>, f: &Vec3<L>) -> Vec3<L> {
         // (d e_x) x f = d (0, -f_z, f_y), (d e_y) x f = d (f_z, 0, -f_x),
         // (d e_z) x f = d (-f_y, f_x, 0).
         match self.sparsity {
             PlacementTranslation::Zero => *n,
-            PlacementTranslation::Axis { k: 0, d } => {
-                Vector3::new(n.x, n.y - f.z * d, n.z + f.y * d)
-            }
-            PlacementTranslation::Axis { k: 1, d } => {
-                Vector3::new(n.x + f.z * d, n.y, n.z - f.x * d)
-            }
-            PlacementTranslation::Axis { d, .. } => Vector3::new(n.x - f.y * d, n.y + f.x * d, n.z),
-            PlacementTranslation::General => n + self.translation.cross(f),
+            PlacementTranslation::Axis { k: 0, d } => Vec3::new(n.x, n.y - f.z * d, n.z + f.y * d),
+            PlacementTranslation::Axis { k: 1, d } => Vec3::new(n.x + f.z * d, n.y, n.z - f.x * d),
+            PlacementTranslation::Axis { d, .. } => Vec3::new(n.x - f.y * d, n.y + f.x * d, n.z),
+            PlacementTranslation::General => *n + Vec3::constant_cross(&self.translation, f),
         }
     }
 
@@ -124,41 +117,41 @@ impl Placement {
     /// skipping the rotation's zero and unit entries (one match for all the vectors); the
     /// rotation `E = R^T` of a Plücker transform (Featherstone 2008, eq. 2.24).
     #[inline(always)]
-    pub(crate) fn rotate_inverse<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
+    pub(crate) fn rotate_inverse<L: Lanes, const N: usize>(&self, u: [Vec3<L>; N]) -> [Vec3<L>; N] {
         // With `(a, b) = (k + 1, k + 2) mod 3`: `(R^T u)_a = b0 u_a + b2 u_b` and
         // `(R^T u)_b = b1 u_a + b3 u_b`.
         match self.rotation {
             PlacementRotation::Identity => u,
             PlacementRotation::Planar { k: 0, block: b } => {
-                u.map(|u| Vector3::new(u.x, b[0] * u.y + b[2] * u.z, b[1] * u.y + b[3] * u.z))
+                u.map(|u| Vec3::new(u.x, u.y * b[0] + u.z * b[2], u.y * b[1] + u.z * b[3]))
             }
             PlacementRotation::Planar { k: 1, block: b } => {
-                u.map(|u| Vector3::new(b[1] * u.z + b[3] * u.x, u.y, b[0] * u.z + b[2] * u.x))
+                u.map(|u| Vec3::new(u.z * b[1] + u.x * b[3], u.y, u.z * b[0] + u.x * b[2]))
             }
             PlacementRotation::Planar { block: b, .. } => {
-                u.map(|u| Vector3::new(b[0] * u.x + b[2] * u.y, b[1] * u.x + b[3] * u.y, u.z))
+                u.map(|u| Vec3::new(u.x * b[0] + u.y * b[2], u.x * b[1] + u.y * b[3], u.z))
             }
-            PlacementRotation::General(m) => u.map(|u| m.tr_mul(&u)),
+            PlacementRotation::General(m) => u.map(|u| u.transformed_by_transpose(&m)),
         }
     }
 
     /// `R u` for each `u`: the placed frame's coordinates re-expressed on the parent's axes,
     /// skipping the rotation's zero and unit entries (`E^T` in eq. 2.25's force transform).
     #[inline(always)]
-    pub(crate) fn rotate<const N: usize>(&self, u: [Vector3<f64>; N]) -> [Vector3<f64>; N] {
+    pub(crate) fn rotate<L: Lanes, const N: usize>(&self, u: [Vec3<L>; N]) -> [Vec3<L>; N] {
         // `(R u)_a = b0 u_a + b1 u_b` and `(R u)_b = b2 u_a + b3 u_b`.
         match self.rotation {
             PlacementRotation::Identity => u,
             PlacementRotation::Planar { k: 0, block: b } => {
-                u.map(|u| Vector3::new(u.x, b[0] * u.y + b[1] * u.z, b[2] * u.y + b[3] * u.z))
+                u.map(|u| Vec3::new(u.x, u.y * b[0] + u.z * b[1], u.y * b[2] + u.z * b[3]))
             }
             PlacementRotation::Planar { k: 1, block: b } => {
-                u.map(|u| Vector3::new(b[2] * u.z + b[3] * u.x, u.y, b[0] * u.z + b[1] * u.x))
+                u.map(|u| Vec3::new(u.z * b[2] + u.x * b[3], u.y, u.z * b[0] + u.x * b[1]))
             }
             PlacementRotation::Planar { block: b, .. } => {
-                u.map(|u| Vector3::new(b[0] * u.x + b[1] * u.y, b[2] * u.x + b[3] * u.y, u.z))
+                u.map(|u| Vec3::new(u.x * b[0] + u.y * b[1], u.x * b[2] + u.y * b[3], u.z))
             }
-            PlacementRotation::General(m) => u.map(|u| m * u),
+            PlacementRotation::General(m) => u.map(|u| u.transformed(&m)),
         }
     }
 
@@ -332,10 +325,13 @@ mod tests {
             );
             assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
             let u = Vector3::new(0.3, -0.8, 1.7);
-            let [back] = placement.rotate_inverse([u]);
-            assert!((back - r.matrix().tr_mul(&u)).norm() < 1e-15, "{kind}");
-            let [forth] = placement.rotate([u]);
-            assert!((forth - r.matrix() * u).norm() < 1e-15, "{kind}");
+            let [back] = placement.rotate_inverse([Vec3::<f64>::splat(&u)]);
+            assert!(
+                (back.lane(0) - r.matrix().tr_mul(&u)).norm() < 1e-15,
+                "{kind}"
+            );
+            let [forth] = placement.rotate([Vec3::<f64>::splat(&u)]);
+            assert!((forth.lane(0) - r.matrix() * u).norm() < 1e-15, "{kind}");
         }
     }
 
@@ -364,8 +360,17 @@ mod tests {
             let origin = IsometryMatrix3::from_parts(Translation3::from(*t), Rotation3::identity());
             let placement = Placement::new(&origin);
             assert!(format!("{:?}", placement.sparsity).starts_with(kind));
-            assert_eq!(placement.shift_motion(&w, &v), v + w.cross(t), "{kind}");
-            assert_eq!(placement.shift_force(&w, &v), w + t.cross(&v), "{kind}");
+            let (wl, vl) = (Vec3::<f64>::splat(&w), Vec3::<f64>::splat(&v));
+            assert_eq!(
+                placement.shift_motion(&wl, &vl).lane(0),
+                v + w.cross(t),
+                "{kind}"
+            );
+            assert_eq!(
+                placement.shift_force(&wl, &vl).lane(0),
+                w + t.cross(&v),
+                "{kind}"
+            );
             let (got, expected) = (placement.after(&parent), parent * origin);
             assert!((got.translation.vector - expected.translation.vector).norm() < 1e-15);
         }
