@@ -8,7 +8,9 @@
 //! (Trefethen, *Spectral Methods in MATLAB*, SIAM 2000, ch. 6; *Approximation Theory and
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
-use crate::linalg::complex::{complex_mul, complex_recip, Complex};
+use crate::linalg::complex::{
+    complex_inverse_2x2, complex_mul, complex_recip, complex_sub, Complex,
+};
 use crate::linalg::JointVector;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -35,6 +37,20 @@ pub struct ChebyshevGrid {
     tail_rows: [Vec<f64>; 2],
     /// The first-derivative operator of the interior problem in real Schur form.
     drift: Option<DriftOperator>,
+}
+
+/// `a b` for row-major `m x m` matrices.
+fn product(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
+    let mut c = vec![0.0; m * m];
+    for i in 0..m {
+        for k in 0..m {
+            let aik = a[i * m + k];
+            for j in 0..m {
+                c[i * m + j] += aik * b[k * m + j];
+            }
+        }
+    }
+    c
 }
 
 /// The interior problem `X (D^2)^T - A X D^T = G` (one column of `X` per interior node, `A`
@@ -68,11 +84,6 @@ pub(crate) enum DriftBlock {
     /// A complex pair `lambda = a + i b`, `Lambda_b = [[a, b], [-b, a]]`, in columns `k`
     /// (real part of the eigenvector) and `k + 1` (imaginary part).
     Pair { k: usize, lambda: Complex },
-}
-
-/// `a - b`.
-fn complex_sub(a: Complex, b: Complex) -> Complex {
-    (a.0 - b.0, a.1 - b.1)
 }
 
 /// The eigenvector `x` of the upper quasi-triangular `t` (`m x m`, row-major, diagonal blocks
@@ -111,22 +122,16 @@ fn quasi_triangular_eigenvector(
         if size == 1 {
             x[s] = complex_mul(rhs[0], complex_recip(entry(s, s)));
         } else {
-            // [[a, b], [c, d]]^{-1} = [[d, -b], [-c, a]] / (a d - b c).
-            let (a, b, c, d) = (
+            let inv = complex_inverse_2x2([
                 entry(s, s),
                 entry(s, s + 1),
                 entry(s + 1, s),
                 entry(s + 1, s + 1),
-            );
-            let inv_det = complex_recip(complex_sub(complex_mul(a, d), complex_mul(b, c)));
-            x[s] = complex_mul(
-                complex_sub(complex_mul(d, rhs[0]), complex_mul(b, rhs[1])),
-                inv_det,
-            );
-            x[s + 1] = complex_mul(
-                complex_sub(complex_mul(a, rhs[1]), complex_mul(c, rhs[0])),
-                inv_det,
-            );
+            ]);
+            for (k, row) in inv.chunks_exact(2).enumerate() {
+                let (p, q) = (complex_mul(row[0], rhs[0]), complex_mul(row[1], rhs[1]));
+                x[s + k] = (p.0 + q.0, p.1 + q.1);
+            }
         }
         if !(x[s].0.is_finite() && x[s].1.is_finite()) {
             return None;
@@ -262,15 +267,7 @@ impl ChebyshevGrid {
             }
             first[i * m + i] = -sum;
         }
-        let mut second = vec![0.0; m * m];
-        for i in 0..m {
-            for k in 0..m {
-                let dik = first[i * m + k];
-                for j in 0..m {
-                    second[i * m + j] += dik * first[k * m + j];
-                }
-            }
-        }
+        let second = product(&first, &first, m);
         let interior: Vec<f64> = (1..n)
             .flat_map(|i| (1..n).map(move |j| (i, j)))
             .map(|(i, j)| second[i * m + j])
@@ -541,20 +538,6 @@ fn invert(a: &[f64], m: usize) -> Option<Vec<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// `a b` for row-major `m x m` matrices.
-    fn product(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
-        let mut c = vec![0.0; m * m];
-        for i in 0..m {
-            for k in 0..m {
-                let aik = a[i * m + k];
-                for j in 0..m {
-                    c[i * m + j] += aik * b[k * m + j];
-                }
-            }
-        }
-        c
-    }
 
     /// The row-major interior block `[1..N, 1..N]` of an `(N + 1) x (N + 1)` matrix.
     fn interior(a: &[f64], n: usize) -> Vec<f64> {

@@ -5,7 +5,7 @@
 //! *Matrix Computations*, 4th ed., §7.4 for the form, §7.6.3 for its use in Sylvester
 //! equations).
 
-use super::complex::{complex_mul, complex_recip, Complex};
+use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, Complex};
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
 
@@ -115,23 +115,12 @@ impl RealSchur {
             if size == 1 {
                 inv[0] = complex_recip(entry(s, s));
             } else {
-                // [[a, b], [c, d]]^{-1} = [[d, -b], [-c, a]] / (a d - b c).
-                let (a, b, c, d) = (
+                *inv = complex_inverse_2x2([
                     entry(s, s),
                     entry(s, s + 1),
                     entry(s + 1, s),
                     entry(s + 1, s + 1),
-                );
-                let ad = complex_mul(a, d);
-                let bc = complex_mul(b, c);
-                let r = complex_recip((ad.0 - bc.0, ad.1 - bc.1));
-                let neg = |z: Complex| (-z.0, -z.1);
-                *inv = [
-                    complex_mul(d, r),
-                    complex_mul(neg(b), r),
-                    complex_mul(neg(c), r),
-                    complex_mul(a, r),
-                ];
+                ]);
             }
             if inv.iter().any(|z| !(z.0.is_finite() && z.1.is_finite())) {
                 return None;
