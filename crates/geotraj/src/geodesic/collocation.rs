@@ -9,17 +9,17 @@
 //!
 //! The iteration (a preconditioned residual iteration, Anderson-accelerated): with `Q` the node
 //! values, `V = D Q`, `A = D^2 Q`, the residual at each interior node is
-//! `r_i = G(q_i) a_i + b(q_i, v_i)` ([`geodesic_residual`]: for the kinetic metric one
-//! Newton-Euler pass). The acceleration correction `da_i = -G_i^{-1} r_i` is turned into a
-//! path correction with zero ends by the equation linearized in the velocity and frozen at the
-//! middle of the path, `dq'' - A dq' = da` ([`super::frozen_linearization`]). Without `A` this
-//! is Picard's iteration `Q'' = f(Q, Q')`, which contracts by about `|Gamma(v, .)| / pi` per
-//! step (0.2 to 0.3 on the Panda's kinetic move); with it, 0.05 to 0.08. Anderson mixing
-//! (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a little more off. `G` is evaluated
-//! exactly on a coarse grid of degree [`METRIC_DEGREE`] along the path, interpolated to the
-//! first grid's nodes and inverted there; a finer grid interpolates those inverses (`G` only
-//! preconditions, and `G(q(s))` is as smooth as the path). `G` is sampled again when the path
-//! has moved [`REFRESH_DISTANCE`] since.
+//! `r_i = G(q_i) a_i + b(q_i, v_i)` ([`geodesic_residual`]: for the kinetic metric one Newton-Euler
+//! pass, run for two nodes at once in paired lanes). The acceleration correction
+//! `da_i = -G_i^{-1} r_i` is turned into a path correction with zero ends by the equation
+//! linearized in the velocity and frozen at the middle of the path, `dq'' - A dq' = da`
+//! ([`super::frozen_linearization`]). Without `A` this is Picard's iteration `Q'' = f(Q, Q')`,
+//! which contracts by about `|Gamma(v, .)| / pi` per step (0.2 to 0.3 on the Panda's kinetic move);
+//! with it, 0.05 to 0.08. Anderson mixing (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a
+//! little more off. `G` is evaluated exactly on a coarse grid of degree [`METRIC_DEGREE`] along the
+//! path, interpolated to the first grid's nodes and inverted there; a finer grid interpolates those
+//! inverses (`G` only preconditions, and `G(q(s))` is as smooth as the path). `G` is sampled again
+//! when the path has moved [`REFRESH_DISTANCE`] since.
 //!
 //! It starts at degree [`START_DEGREE`] on the joint-space line, iterates until the correction
 //! falls below the grid's own discretization error, then moves to the degree the decay of the
