@@ -341,6 +341,17 @@ impl ChebyshevGrid {
         apply(&self.second, values, out);
     }
 
+    /// The second derivative at the interior nodes only (`out[1..N]`; the ends of `out` are
+    /// left as they are), as [`ChebyshevGrid::second_derivative`].
+    pub fn second_derivative_inside(&self, values: &[JointVector], out: &mut [JointVector]) {
+        let m = self.degree + 1;
+        apply(
+            &self.second[m..self.degree * m],
+            values,
+            &mut out[1..self.degree],
+        );
+    }
+
     /// The correction `u` at the interior nodes with `u'' = f` at the interior nodes and
     /// `u(0) = u(1) = 0`; `f` and `out` hold the `N - 1` interior values.
     pub fn solve_interior(&self, f: &[JointVector], out: &mut [JointVector]) {
@@ -625,6 +636,11 @@ mod tests {
             assert!((d1[k][0] - df(s)).abs() < 1e-10, "f' at {s}");
             assert!((d2[k][0] - ddf(s)).abs() < 1e-8, "f'' at {s}");
         }
+        // The interior rows alone are the same rows, and leave the ends untouched.
+        let mut inside = vec![JointVector::from_fn(1, |_| 7.0); values.len()];
+        grid.second_derivative_inside(&values, &mut inside);
+        assert_eq!(&inside[1..32], &d2[1..32]);
+        assert!(inside[0][0] == 7.0 && inside[32][0] == 7.0);
         for s in [0.013, 0.37, 0.5, 0.91] {
             assert!((grid.interpolate(&values, s)[0] - f(s)).abs() < 1e-13);
         }

@@ -33,7 +33,7 @@ use super::chebyshev::ChebyshevGrid;
 use super::frozen_linearization::{velocity_coupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
-use crate::linalg::spd_inverse::spd_inverse;
+use crate::linalg::spd_inverse::spd_inverse_in_place;
 use crate::linalg::{JointMatrix, JointVector, RealSchur};
 use crate::metric::{
     geodesic_residual, geodesic_residual_pair, metric_tensor, Metric, MetricFactor,
@@ -289,24 +289,23 @@ impl MetricSamples {
         q: &[JointVector],
     ) -> Result<Vec<JointMatrix>, Error> {
         let mut weights = vec![0.0; self.g.len()];
-        let n = grid.degree();
-        let mut out = Vec::with_capacity(n + 1);
-        for (i, &s) in grid.nodes().iter().enumerate() {
+        // Interpolated and inverted in place.
+        let mut out = vec![JointMatrix::zeros(self.g[0].dim()); grid.nodes().len()];
+        for (i, (&s, g)) in grid.nodes().iter().zip(out.iter_mut()).enumerate() {
             self.grid.interpolation_weights(s, &mut weights);
-            let mut g = JointMatrix::zeros(self.g[0].dim());
-            for (w, gj) in weights.iter().zip(&self.g) {
+            // Where the grids share a node, one weight is 1 and the others 0.
+            for (w, gj) in weights.iter().zip(&self.g).filter(|(w, _)| **w != 0.0) {
                 g.accumulate(*w, gj);
             }
-            let inverse = match spd_inverse(&g) {
-                Ok(x) if x.reciprocal_condition >= threshold => x.inverse,
+            match spd_inverse_in_place(g) {
+                Ok(reciprocal_condition) if reciprocal_condition >= threshold => {}
                 _ => {
-                    let mut g = metric_tensor(robot, metric, &q[i]);
-                    MetricFactor::new(&mut g, threshold)
+                    let mut exact = metric_tensor(robot, metric, &q[i]);
+                    MetricFactor::new(&mut exact, threshold)
                         .map_err(|e| singular_at(s, &q[i], e.reciprocal_condition, threshold))?;
-                    inverse_factored(&g)
+                    *g = inverse_factored(&exact);
                 }
-            };
-            out.push(inverse);
+            }
         }
         Ok(out)
     }
@@ -319,15 +318,13 @@ fn interpolate_matrices(
     to: &ChebyshevGrid,
 ) -> Vec<JointMatrix> {
     let mut weights = vec![0.0; values.len()];
-    let mut out = Vec::with_capacity(to.nodes().len());
-    for &s in to.nodes() {
+    let mut out = vec![JointMatrix::zeros(values[0].dim()); to.nodes().len()];
+    for (&s, m) in to.nodes().iter().zip(out.iter_mut()) {
         from.interpolation_weights(s, &mut weights);
-        let mut m = JointMatrix::zeros(values[0].dim());
         // Nested grids share nodes, where one weight is 1 and the others 0.
         for (w, v) in weights.iter().zip(values).filter(|(w, _)| **w != 0.0) {
             m.accumulate(*w, v);
         }
-        out.push(m);
     }
     out
 }
@@ -497,7 +494,8 @@ impl<'a> Stage<'a> {
             )?;
         }
         self.grid.differentiate(&self.q, &mut self.v);
-        self.grid.second_derivative(&self.q, &mut self.a);
+        // The residual needs the acceleration at the interior nodes only.
+        self.grid.second_derivative_inside(&self.q, &mut self.a);
         // Two nodes at a time (one paired Newton-Euler pass for the kinetic term), the last
         // alone when the count is odd.
         let mut i = 1;

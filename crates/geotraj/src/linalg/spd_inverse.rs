@@ -27,8 +27,22 @@ pub struct SpdInverse {
 /// `A^{-1}` for a symmetric positive definite `a`; fails with the step whose pivot is not
 /// positive and finite (then `a` is not positive definite, or numerically singular).
 pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
-    let n = a.dim();
-    let mut m = *a;
+    let mut inverse = *a;
+    let reciprocal_condition = spd_inverse_in_place(&mut inverse)?;
+    Ok(SpdInverse {
+        inverse,
+        reciprocal_condition,
+    })
+}
+
+/// [`spd_inverse`] in place: `m` becomes `m^{-1}` and the result is its
+/// [`SpdInverse::reciprocal_condition`]. On failure `m` holds a partial elimination.
+pub fn spd_inverse_in_place(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
+    let n = m.dim();
+    let mut diagonal = [0.0; crate::linalg::MAX_JOINTS];
+    for (k, d) in diagonal.iter_mut().enumerate().take(n) {
+        *d = m.get(k, k);
+    }
     let rows = m.rows_mut();
     let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
     for k in 0..n {
@@ -36,7 +50,7 @@ pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
         if !(p > 0.0 && p.is_finite()) {
             return Err(NotPositiveDefinite { pivot: k, value: p });
         }
-        let scaled = p / a.get(k, k);
+        let scaled = p / diagonal[k];
         lo = lo.min(scaled);
         hi = hi.max(scaled);
         // Row k becomes (row k with a 1 at k) / p; every other row i loses a_ik of it.
@@ -54,10 +68,7 @@ pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
             }
         }
     }
-    Ok(SpdInverse {
-        inverse: m,
-        reciprocal_condition: if n == 0 { 1.0 } else { lo / hi },
-    })
+    Ok(if n == 0 { 1.0 } else { lo / hi })
 }
 
 #[cfg(test)]
