@@ -504,7 +504,8 @@ mod tests {
             let n = robot.dof();
             for trial in 0..200 {
                 let mut state = || -> [Vec<f64>; 2] {
-                    // Angles up to 4 rad, and (one trial in ten) exactly 0 or tiny.
+                    // Values up to 4 (rad, rad/s, rad/s^2), and in two trials of ten every
+                    // value exactly 0 or tiny.
                     [0, 1].map(|_| {
                         (0..n)
                             .map(|_| match trial % 10 {

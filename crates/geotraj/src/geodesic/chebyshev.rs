@@ -35,9 +35,16 @@ pub struct ChebyshevGrid {
     /// `w_j cos(j k pi / N)` for `k = N - 1` and `k = N`, `w_0 = w_N = 1/2`, else 1: the rows
     /// of the discrete cosine transform that give the last two coefficients.
     tail_rows: [Vec<f64>; 2],
-    /// The first-derivative operator of the interior problem in real Schur form.
+    /// The first-derivative operator of the interior problem, block-diagonalized by its
+    /// eigenvectors.
     drift: Option<DriftOperator>,
 }
+
+/// The largest 1-norm condition number of the eigenvector matrix `V` a [`DriftOperator`] is
+/// built with (measured: 27 at degree 20, 194 at degree 128); beyond it an eigenvalue is taken as
+/// repeated and the grid has no drift operator (collocation then uses the plain
+/// preconditioner).
+const MAX_EIGENVECTOR_CONDITION: f64 = 1e8;
 
 /// `a b` for row-major `m x m` matrices.
 fn product(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
@@ -63,9 +70,11 @@ fn product(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
 ///
 /// The eigenvectors come from the real Schur form `S^T = U T U^T` (Golub and Van Loan,
 /// *Matrix Computations*, 4th ed., §7.5, §7.6.1: back substitution in `T - lambda I`). They
-/// are well conditioned (`cond(V)` 4.6 at degree 10, 8.1 at 20, 29 at 128), so nothing is
-/// lost against the Bartels-Stewart sweep on `T` (§7.6.3) that this replaces, and the
-/// sweep's coupling sums between columns (a third of the solve) are gone.
+/// are well conditioned (the real `V` stored here, unit columns: 2-norm condition 5.6 at
+/// degree 10, 9.8 at 20, 35 at 128; an operator whose `V` has a 1-norm condition above
+/// [`MAX_EIGENVECTOR_CONDITION`] is refused), so nothing is lost against the Bartels-Stewart
+/// sweep on `T` (§7.6.3) that this replaces, and the sweep's coupling sums between columns (a
+/// third of the solve) are gone.
 #[derive(Clone, Debug)]
 pub struct DriftOperator {
     /// `V^T E`, row-major: the columns of `G E^T V` are `apply(vt_e, G)`.
@@ -133,7 +142,10 @@ fn quasi_triangular_eigenvector(
                 x[s + k] = (p.0 + q.0, p.1 + q.1);
             }
         }
-        if !(x[s].0.is_finite() && x[s].1.is_finite()) {
+        if x[s..s + size]
+            .iter()
+            .any(|z| !(z.0.is_finite() && z.1.is_finite()))
+        {
             return None;
         }
     }
@@ -213,6 +225,15 @@ impl DriftOperator {
             });
         }
         let v_inv = v.clone().try_inverse()?;
+        // A (nearly) repeated eigenvalue shows as an ill-conditioned V.
+        let one_norm = |a: &DMatrix<f64>| {
+            (0..m)
+                .map(|j| a.column(j).iter().map(|x| x.abs()).sum::<f64>())
+                .fold(0.0, f64::max)
+        };
+        if one_norm(&v) * one_norm(&v_inv) > MAX_EIGENVECTOR_CONDITION {
+            return None;
+        }
         let row_major = |a: &DMatrix<f64>| -> Vec<f64> {
             (0..m)
                 .flat_map(|i| (0..m).map(move |j| a[(i, j)]))
@@ -311,7 +332,7 @@ impl ChebyshevGrid {
             .as_ref()
     }
 
-    /// The interior problem's first-derivative operator in Schur form, if it was computed.
+    /// The interior problem's first-derivative operator in eigen form, if it was computed.
     pub fn drift(&self) -> Option<&DriftOperator> {
         self.drift.as_ref()
     }
@@ -343,8 +364,17 @@ impl ChebyshevGrid {
 
     /// The second derivative at the interior nodes only (`out[1..N]`; the ends of `out` are
     /// left as they are), as [`ChebyshevGrid::second_derivative`].
+    ///
+    /// # Panics
+    /// If `values` or `out` does not hold one vector per node.
     pub fn second_derivative_inside(&self, values: &[JointVector], out: &mut [JointVector]) {
         let m = self.degree + 1;
+        assert!(
+            values.len() == m && out.len() == m,
+            "second_derivative_inside: {} values and {} outputs for {m} nodes",
+            values.len(),
+            out.len()
+        );
         apply(
             &self.second[m..self.degree * m],
             values,
@@ -608,6 +638,21 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn an_operator_with_a_repeated_eigenvalue_is_refused() {
+        // S = E D with a Jordan block (eigenvalue 0.5 twice, one eigenvector) and with a
+        // multiple of the identity (eigenvectors fine, but the back substitution meets the
+        // same eigenvalue): neither gives a drift operator.
+        let identity = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let jordan = [0.5, 1.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.2];
+        assert!(DriftOperator::new(&identity, &jordan, 3).is_none());
+        let scaled = [0.5, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.5];
+        assert!(DriftOperator::new(&identity, &scaled, 3).is_none());
+        // Distinct eigenvalues are accepted.
+        let distinct = [0.5, 1.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.2];
+        assert!(DriftOperator::new(&identity, &distinct, 3).is_some());
     }
 
     fn sampled(grid: &ChebyshevGrid, f: impl Fn(f64) -> f64) -> Vec<JointVector> {

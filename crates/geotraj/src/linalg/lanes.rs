@@ -1,6 +1,6 @@
 //! One kernel, one or two evaluations at once: the value type of a kernel written once for a
-//! single state (`f64`) and for two states side by side ([`F64x2`], the two lanes of a
-//! 128-bit vector register, which every x86-64 and aarch64 processor has). The collocation
+//! single state (`f64`) and for two states side by side ([`F64x2`]: on x86-64 the two lanes of
+//! a 128-bit SSE2 register, elsewhere two plain `f64` operations). The collocation
 //! evaluates its residual at many nodes with the same robot, so every operation of the
 //! Newton-Euler recursion is the same for two nodes: in lanes, two evaluations cost about one
 //! ([`crate::dynamics`]'s link-frame recursion).

@@ -254,8 +254,10 @@ mod tests {
         }
     }
 
-    /// The paired residual equals two single ones for every kind of metric: kinetic alone
-    /// (paired lanes), kinetic with joint terms, and with pose terms (two evaluations).
+    /// The paired residual equals two single ones for every kind of metric: kinetic alone and
+    /// kinetic with joint terms (the paired lanes), and with pose terms or without a kinetic
+    /// term (where it must fall back to two evaluations). The lanes themselves are tested on
+    /// every kind of joint in `dynamics::link_frames`.
     #[test]
     fn the_paired_residual_equals_two_single_ones() {
         let robot = panda();
