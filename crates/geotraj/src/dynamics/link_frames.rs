@@ -8,6 +8,7 @@
 //! ([`crate::metric::geodesic_residual`]).
 
 use super::spatial::{Force, Motion};
+use super::spatial_inertia::net_force_in_lanes;
 use crate::linalg::lanes::{F64x2, Lanes, Vec3};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::robot::{JointStep, MassDistribution, Robot};
@@ -131,28 +132,24 @@ impl<L: Lanes> ForceLanes<L> {
     }
 }
 
-/// The net force `I a + v x* I v` (eq. 5.9) on a link of constant mass properties (mass,
-/// centre of mass `c` and central inertia `I_c` in its own frame: the ten parameters of its
-/// spatial inertia, eq. 2.63) moving with `v = [w; v_O]`, `a = [w'; a_O]`: by Newton's and
-/// Euler's equations about the centre of mass, `a_c = a_O + w' x c + w x (v_O + w x c)`,
-/// `F = m a_c` and the moment `I_c w' + w x (I_c w) + c x F` about the origin (as
-/// [`super::spatial_inertia::RigidBody::net_force`]).
+/// The net force `I a + v x* I v` (eq. 5.9) on a link of constant mass properties in its own
+/// frame (mass, centre of mass and central inertia: the ten parameters of its spatial inertia,
+/// eq. 2.63), by Newton's and Euler's equations about the centre of mass
+/// ([`net_force_in_lanes`]).
 #[inline(always)]
 fn net_force<L: Lanes>(
     body: &MassDistribution,
     v: &MotionLanes<L>,
     a: &MotionLanes<L>,
 ) -> ForceLanes<L> {
-    let c = &body.center_of_mass;
-    let (w, w_dot) = (&v.angular, &a.angular);
-    let v_c = v.linear + w.cross_constant(c);
-    let force = (a.linear + w_dot.cross_constant(c) + w.cross(&v_c)).scaled(body.mass);
-    ForceLanes {
-        moment: w_dot.transformed(&body.inertia)
-            + w.cross(&w.transformed(&body.inertia))
-            + Vec3::constant_cross(c, &force),
-        force,
-    }
+    let (moment, force) = net_force_in_lanes(
+        body.mass,
+        &body.center_of_mass,
+        &body.inertia,
+        (v.angular, v.linear),
+        (a.angular, a.linear),
+    );
+    ForceLanes { moment, force }
 }
 
 /// The recursion of [`newton_euler_in_link_frames`] on one evaluation (`L = f64`) or two in

@@ -4,6 +4,7 @@
 //! with which the recursions apply it most cheaply).
 
 use super::spatial::{Force, Motion};
+use crate::linalg::lanes::{Lanes, Vec3};
 use crate::robot::{Inertial, MassDistribution};
 use nalgebra::{IsometryMatrix3, Matrix3, Vector3};
 use std::ops::{Add, AddAssign};
@@ -174,15 +175,40 @@ impl RigidBody {
     /// moment about `O` is `I_c w' + w x (I_c w) + c x F`.
     #[inline]
     pub fn net_force(&self, v: &Motion, a: &Motion) -> Force {
-        let c = &self.center_of_mass;
-        let (w, w_dot) = (&v.angular, &a.angular);
-        let v_c = v.linear + w.cross(c);
-        let force = (a.linear + w_dot.cross(c) + w.cross(&v_c)) * self.mass;
+        let [w, v_o, w_dot, a_o] =
+            [v.angular, v.linear, a.angular, a.linear].map(|u| Vec3::splat(&u));
+        let (moment, force): (Vec3<f64>, _) = net_force_in_lanes(
+            self.mass,
+            &self.center_of_mass,
+            &self.central,
+            (w, v_o),
+            (w_dot, a_o),
+        );
         Force {
-            moment: self.central * w_dot + w.cross(&(self.central * w)) + c.cross(&force),
-            force,
+            moment: moment.lane(0),
+            force: force.lane(0),
         }
     }
+}
+
+/// [`RigidBody::net_force`] of a body of mass `m`, centre of mass `c` and central inertia
+/// `I_c` (all constant) for one motion or two in lanes ([`Lanes`]): from `v = [w; v_O]` and
+/// `a = [w'; a_O]`, `a_c = a_O + w' x c + w x (v_O + w x c)`, `F = m a_c` and the moment
+/// `I_c w' + w x (I_c w) + c x F`; returns `(moment, F)`.
+#[inline(always)]
+pub(crate) fn net_force_in_lanes<L: Lanes>(
+    m: f64,
+    c: &Vector3<f64>,
+    central: &Matrix3<f64>,
+    (w, v_o): (Vec3<L>, Vec3<L>),
+    (w_dot, a_o): (Vec3<L>, Vec3<L>),
+) -> (Vec3<L>, Vec3<L>) {
+    let v_c = v_o + w.cross_constant(c);
+    let force = (a_o + w_dot.cross_constant(c) + w.cross(&v_c)).scaled(m);
+    let moment = w_dot.transformed(central)
+        + w.cross(&w.transformed(central))
+        + Vec3::constant_cross(c, &force);
+    (moment, force)
 }
 
 #[cfg(test)]
