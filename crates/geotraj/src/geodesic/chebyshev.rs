@@ -8,10 +8,11 @@
 //! (Trefethen, *Spectral Methods in MATLAB*, SIAM 2000, ch. 6; *Approximation Theory and
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
-use crate::linalg::complex::{
-    complex_inverse_2x2, complex_mul, complex_recip, complex_sub, Complex,
+use crate::linalg::complex::Complex;
+use crate::linalg::real_eigen::{
+    complex_pair_of_block, quasi_triangular_eigenvector, MAX_EIGENVECTOR_CONDITION,
 };
-use crate::linalg::JointVector;
+use crate::linalg::{EigenBlock, JointVector};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -39,12 +40,6 @@ pub struct ChebyshevGrid {
     /// eigenvectors.
     drift: Option<DriftOperator>,
 }
-
-/// The largest 1-norm condition number of the eigenvector matrix `V` a [`DriftOperator`] is
-/// built with (measured: 27 at degree 20, 194 at degree 128); beyond it an eigenvalue is taken as
-/// repeated and the grid has no drift operator (collocation then uses the plain
-/// preconditioner).
-const MAX_EIGENVECTOR_CONDITION: f64 = 1e8;
 
 /// `a b` for row-major `m x m` matrices.
 fn product(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
@@ -82,74 +77,7 @@ pub struct DriftOperator {
     /// `V^{-T}`, row-major: `X = Y V^{-1}` is `apply(v_inv_t, Y)`.
     pub(crate) v_inv_t: Vec<f64>,
     /// The diagonal blocks of `Lambda`, in order.
-    pub(crate) blocks: Vec<DriftBlock>,
-}
-
-/// One diagonal block of `Lambda`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum DriftBlock {
-    /// A real eigenvalue `lambda` in column `k`.
-    Real { k: usize, lambda: f64 },
-    /// A complex pair `lambda = a + i b`, `Lambda_b = [[a, b], [-b, a]]`, in columns `k`
-    /// (real part of the eigenvector) and `k + 1` (imaginary part).
-    Pair { k: usize, lambda: Complex },
-}
-
-/// The eigenvector `x` of the upper quasi-triangular `t` (`m x m`, row-major, diagonal blocks
-/// `blocks` as `(start, size)`) for the eigenvalue `lambda` of block `index`: `x` is the
-/// eigenvector `p` of that block on its rows, zero below, and above by back substitution in
-/// `(T - lambda I) x = 0`. `None` when a diagonal block above is singular at `lambda` (a
-/// repeated eigenvalue).
-fn quasi_triangular_eigenvector(
-    t: &[f64],
-    m: usize,
-    blocks: &[(usize, usize)],
-    index: usize,
-    lambda: Complex,
-    p: [Complex; 2],
-) -> Option<Vec<Complex>> {
-    let mut x = vec![(0.0, 0.0); m];
-    let (start, size) = blocks[index];
-    let end = start + size;
-    x[start..end].copy_from_slice(&p[..size]);
-    let entry = |i: usize, j: usize| -> Complex {
-        let v = t[i * m + j];
-        if i == j {
-            (v - lambda.0, -lambda.1)
-        } else {
-            (v, 0.0)
-        }
-    };
-    for &(s, size) in blocks[..index].iter().rev() {
-        // rhs_i = -sum_{j >= s + size} T_ij x_j over the rows of this block.
-        let mut rhs = [(0.0, 0.0); 2];
-        for (r, i) in rhs.iter_mut().zip(s..s + size) {
-            for (j, &xj) in x.iter().enumerate().take(end).skip(s + size) {
-                *r = complex_sub(*r, complex_mul(entry(i, j), xj));
-            }
-        }
-        if size == 1 {
-            x[s] = complex_mul(rhs[0], complex_recip(entry(s, s)));
-        } else {
-            let inv = complex_inverse_2x2([
-                entry(s, s),
-                entry(s, s + 1),
-                entry(s + 1, s),
-                entry(s + 1, s + 1),
-            ]);
-            for (k, row) in inv.chunks_exact(2).enumerate() {
-                let (p, q) = (complex_mul(row[0], rhs[0]), complex_mul(row[1], rhs[1]));
-                x[s + k] = (p.0 + q.0, p.1 + q.1);
-            }
-        }
-        if x[s..s + size]
-            .iter()
-            .any(|z| !(z.0.is_finite() && z.1.is_finite()))
-        {
-            return None;
-        }
-    }
-    Some(x)
+    pub(crate) blocks: Vec<EigenBlock>,
 }
 
 impl DriftOperator {
@@ -184,18 +112,16 @@ impl DriftOperator {
             let (lambda, p) = if size == 1 {
                 ((t[(k, k)], 0.0), [(1.0, 0.0), (0.0, 0.0)])
             } else {
-                let (a, b, c, dd) = (t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)]);
-                let mean = 0.5 * (a + dd);
-                let half = 0.5 * (a - dd);
-                let imag = (-(half * half + b * c)).max(0.0).sqrt();
-                if !imag.is_finite() || imag <= 1e-8 * mean.abs().max(imag) || b == 0.0 {
-                    return None;
-                }
-                // T_b p = lambda p with p = (b, lambda - a).
-                let lambda = (mean, imag);
-                (lambda, [(b, 0.0), (lambda.0 - a, lambda.1)])
+                complex_pair_of_block(t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)])?
             };
-            let x = quasi_triangular_eigenvector(&t_rows, m, &spans, index, lambda, p)?;
+            let x = quasi_triangular_eigenvector(
+                |i, j| t_rows[i * m + j],
+                m,
+                &spans,
+                index,
+                lambda,
+                p,
+            )?;
             // The eigenvector of S^T is U x, scaled to unit length.
             let column: Vec<Complex> = (0..m)
                 .map(|i| {
@@ -216,12 +142,12 @@ impl DriftOperator {
                 }
             }
             blocks.push(if size == 1 {
-                DriftBlock::Real {
+                EigenBlock::Real {
                     k,
                     lambda: lambda.0,
                 }
             } else {
-                DriftBlock::Pair { k, lambda }
+                EigenBlock::Pair { k, lambda }
             });
         }
         let v_inv = v.clone().try_inverse()?;
@@ -610,12 +536,12 @@ mod tests {
             let mut covered = 0;
             for block in &op.blocks {
                 match *block {
-                    DriftBlock::Real { k, lambda } => {
+                    EigenBlock::Real { k, lambda } => {
                         assert_eq!(k, covered);
                         expected[k * m + k] = lambda;
                         covered += 1;
                     }
-                    DriftBlock::Pair { k, lambda: (a, b) } => {
+                    EigenBlock::Pair { k, lambda: (a, b) } => {
                         assert_eq!(k, covered);
                         assert!(b > 0.0, "degree {degree}: pair {k} is real");
                         expected[k * m + k] = a;

@@ -30,11 +30,11 @@
 //! shooting.
 
 use super::chebyshev::ChebyshevGrid;
-use super::frozen_linearization::{velocity_coupling, FrozenSolver};
+use super::frozen_linearization::{velocity_coupling, FrozenCoupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
 use crate::linalg::spd_inverse::spd_inverse_in_place;
-use crate::linalg::{JointMatrix, JointVector, RealSchur};
+use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::{
     geodesic_residual, geodesic_residual_pair, metric_tensor, Metric, MetricFactor,
 };
@@ -340,10 +340,11 @@ struct Stage<'a> {
     samples: MetricSamples,
     /// `G^{-1}` at every node.
     inverse: Vec<JointMatrix>,
-    /// The frozen velocity coupling `A` in real Schur form (`None` when that failed: the plain
-    /// preconditioner is used), and its solver on this grid.
-    coupling: Option<RealSchur>,
-    frozen: Option<FrozenSolver>,
+    /// The frozen velocity coupling `A` in its eigen and Schur forms (`None` when that failed:
+    /// the plain preconditioner is used), and its solver on this grid (boxed: a few kB each,
+    /// which moving the stage would copy).
+    coupling: Option<Box<FrozenCoupling>>,
+    frozen: Option<Box<FrozenSolver>>,
     v: Vec<JointVector>,
     a: Vec<JointVector>,
     da: Vec<JointVector>,
@@ -378,14 +379,15 @@ impl<'a> Stage<'a> {
         let mut v = q.clone();
         grid.differentiate(&q, &mut v);
         let mid = n / 2;
-        let coupling = RealSchur::new(&velocity_coupling(
+        let coupling = FrozenCoupling::new(&velocity_coupling(
             robot,
             metric,
             &inverse[mid],
             &q[mid],
             &v[mid],
-        ));
-        let evaluations = samples.evaluations + robot.dof() + 2;
+        ))
+        .map(Box::new);
+        let evaluations = samples.evaluations + robot.dof() + 1;
         let mut stage = Stage::with(robot, metric, threshold, grid, q, samples, coupling);
         stage.inverse = inverse;
         stage.evaluations = evaluations;
@@ -418,7 +420,7 @@ impl<'a> Stage<'a> {
         grid: &'static ChebyshevGrid,
         q: Vec<JointVector>,
         samples: MetricSamples,
-        coupling: Option<RealSchur>,
+        coupling: Option<Box<FrozenCoupling>>,
     ) -> Stage<'a> {
         let n = grid.degree();
         let zero = JointVector::zeros(robot.dof());
@@ -433,7 +435,8 @@ impl<'a> Stage<'a> {
             frozen: grid
                 .drift()
                 .zip(coupling.as_ref())
-                .and_then(|(op, schur)| FrozenSolver::new(op, schur)),
+                .and_then(|(op, coupling)| FrozenSolver::new(op, coupling))
+                .map(Box::new),
             coupling,
             v: vec![zero; n + 1],
             a: vec![zero; n + 1],

@@ -8,25 +8,36 @@
 //! plain collocation iteration drops it and contracts by about `|A| / pi` per step (0.2 to 0.3
 //! measured on the Panda's kinetic move); with `A` frozen at the middle of the path it
 //! contracts by 0.05 to 0.08. `A` enters exactly through the block-diagonal eigen form of the
-//! grid's first-derivative operator ([`super::chebyshev::DriftOperator`]) and the real Schur
-//! form of `A` itself ([`RealSchur`], one per path, shared by every grid). The position term
+//! grid's first-derivative operator ([`super::chebyshev::DriftOperator`]) and that of `A`
+//! itself ([`RealEigen`], one per path, shared by every grid): with both diagonal, the
+//! Sylvester equation falls apart into one complex division per pair of eigenvalues. An `A`
+//! with a repeated eigenvalue (zero, for the joint metric) has no well-conditioned eigenvector
+//! basis; its real Schur form ([`RealSchur`]) is used instead, with one quasi-triangular back
+//! substitution per eigenvalue of the grid's operator. The position term
 //! `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it saved two
 //! iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions
 //! per solve), so it is left out. Frozen at the middle too and swept once or twice per step
 //! (measured again in the fourth session), it lowered the degree-10 contraction from about
 //! 0.05 to 0.03 but not the iteration count, and left the degree-20 contraction (0.026) as it
 //! was: what limits the fine grid is neither `B` there nor the accuracy of `G^{-1}` (exact `G`
-//! at every degree-10 node changed nothing either).
+//! at every degree-10 node changed nothing either). Neither is the node-to-node variation of
+//! `A` (measured in the sixth session: exact `A` at every node, applied by inner sweeps, left
+//! both contractions as they were; exact `A` and `B` at every node, a full Newton step, made it
+//! 7 iterations instead of 9, at the cost of `n` more residuals per node).
 
-use super::chebyshev::{apply, DriftBlock, DriftOperator};
+use super::chebyshev::{apply, DriftOperator};
+use crate::linalg::complex::{complex_mul, complex_recip, Complex};
 use crate::linalg::real_schur::ShiftedBlocks;
-use crate::linalg::{JointMatrix, JointVector, RealSchur};
+use crate::linalg::{EigenBlock, JointMatrix, JointVector, RealEigen, RealSchur};
 use crate::metric::{Metric, ResidualGeometry};
 use crate::robot::Robot;
 
-/// `A = -G^{-1} dr/dv` at one state, by forward differences of the residual (exact but for
-/// rounding: `r` is quadratic in `v`), about the geodesic through `(q, v)`. `inverse` is
-/// `G(q)^{-1}`. Costs one evaluation of the geometry at `q` and `n + 2` residuals on it.
+/// `A = -G^{-1} dr/dv` at one state, by forward differences in `v` of the residual
+/// `r(q, v, a) = G(q) a + b(q, v)`. It is linear in `a`, so the differences
+/// `b(q, v + h e_k) - b(q, v)` are taken at `a = 0`; and quadratic in `v`, so they are exact
+/// but for the term `h b(q, e_k)` (relative size `h / |v| = 1e-7`) and rounding (about
+/// `1e-9`), plenty for a preconditioner. `inverse` is `G(q)^{-1}`. Costs one evaluation of
+/// the geometry at `q` ([`ResidualGeometry`]) and `n + 1` residuals on it.
 pub(super) fn velocity_coupling(
     robot: &Robot,
     metric: &Metric,
@@ -35,20 +46,23 @@ pub(super) fn velocity_coupling(
     v: &JointVector,
 ) -> JointMatrix {
     let n = q.len();
-    let geometry = ResidualGeometry::new(robot, metric, q);
-    // Linearize about the geodesic through (q, v): a = -G^{-1} b(q, v), what the path's
-    // acceleration converges to (the current one may be far, e.g. 0 on the joint line).
     let zero = JointVector::zeros(n);
-    let a = inverse
-        .transpose_mul_vector(&geometry.residual(v, &zero))
-        .scaled(-1.0);
-    let r0 = geometry.residual(v, &a);
-    let mut coupling = JointMatrix::zeros(n);
     let h = 1e-7 * v.max_abs().max(1e-3);
+    // State 0 is v, state k + 1 is v + h e_k.
+    let state = |k: usize| {
+        let mut s = *v;
+        if k > 0 {
+            s[k - 1] += h;
+        }
+        s
+    };
+    let geometry = ResidualGeometry::new(robot, metric, q);
+    let r: Vec<JointVector> = (0..=n)
+        .map(|k| geometry.residual(&state(k), &zero))
+        .collect();
+    let mut coupling = JointMatrix::zeros(n);
     for k in 0..n {
-        let mut vk = *v;
-        vk[k] += h;
-        let col = inverse.transpose_mul_vector(&geometry.residual(&vk, &a).sub(&r0));
+        let col = inverse.transpose_mul_vector(&r[k + 1].sub(&r[0]));
         for i in 0..n {
             coupling.set(i, k, -col[i] / h);
         }
@@ -56,37 +70,107 @@ pub(super) fn velocity_coupling(
     coupling
 }
 
-/// The frozen solve on one grid: `A = Q T_A Q^T` in real Schur form (computed once per path,
-/// [`RealSchur`]) and, per eigenvalue `lambda` of the grid's operator ([`DriftOperator`]), the
-/// inverted diagonal blocks of `I - lambda T_A`. With `W = Q^T Y` each decoupled column
-/// system `(I - lambda A) y = r` becomes `(I - lambda T_A) w = Q^T r`: a quasi-triangular back
-/// substitution, no factorization per eigenvalue.
+/// The frozen coupling `A` in the forms the frozen solve uses, computed once per path and
+/// shared by every grid: its real Schur form `A = Q T_A Q^T` and, when its eigenvalues are
+/// distinct (the usual case), its eigen form `A = P M P^{-1}` ([`RealEigen`]).
+#[derive(Clone, Debug)]
+pub(super) struct FrozenCoupling {
+    schur: RealSchur,
+    eigen: Option<RealEigen>,
+}
+
+impl FrozenCoupling {
+    /// The forms of `a`; `None` when its Schur iteration fails.
+    pub(super) fn new(a: &JointMatrix) -> Option<FrozenCoupling> {
+        let schur = RealSchur::new(a)?;
+        let eigen = RealEigen::new(&schur);
+        Some(FrozenCoupling { schur, eigen })
+    }
+}
+
+/// How the column systems `(I - lambda A) y = r` are solved in the coupling's basis.
+enum ColumnSolve {
+    /// With `A = P M P^{-1}` and `Z = P^{-1} Y`, `Z - M Z Lambda = P^{-1} R` decouples into
+    /// one complex division per block of `M` and block of `Lambda` ([`divide_block`]);
+    /// `factors[j * coupling.len() + i]` holds `1 / (1 - mu_i lambda_j)` and
+    /// `1 / (1 - conj(mu_i) lambda_j)` for drift block `j` and coupling block `i`.
+    Diagonal {
+        coupling: Vec<EigenBlock>,
+        factors: Vec<[Complex; 2]>,
+    },
+    /// With `A = Q T_A Q^T` (when `A` has a repeated eigenvalue): per eigenvalue `lambda`,
+    /// the inverted diagonal blocks of `I - lambda T_A` for a quasi-triangular back
+    /// substitution.
+    Triangular {
+        schur: Box<RealSchur>,
+        shifts: Vec<ShiftedBlocks>,
+    },
+}
+
+/// The frozen solve on one grid: the grid's operator block-diagonalized
+/// ([`DriftOperator`]) and the coupling `A` in its eigen form where it has one, else in its
+/// Schur form ([`FrozenCoupling`]). Per node, `to_basis.transpose_mul_vector(w)` takes `w`
+/// into the coupling's basis (`P^{-1} w` or `Q^T w`) and `from_basis` back (`P z` or `Q z`).
 pub(super) struct FrozenSolver {
     op: &'static DriftOperator,
-    schur: RealSchur,
-    /// `Q^T`, whose rows combine into `Q x` in a loop that vectorizes.
-    q_transpose: JointMatrix,
-    /// Per block of the grid's `Lambda`, in order.
-    shifts: Vec<ShiftedBlocks>,
+    to_basis: JointMatrix,
+    from_basis: JointMatrix,
+    columns: ColumnSolve,
 }
 
 impl FrozenSolver {
-    /// The solver for the coupling `A = Q T_A Q^T` (`schur`) on the grid of `op`; `None` when
+    /// The solver for the coupling `coupling` on the grid of `op`; `None` when
     /// `I - lambda A` is singular for an eigenvalue `lambda` of the grid's operator.
-    pub(super) fn new(op: &'static DriftOperator, schur: &RealSchur) -> Option<FrozenSolver> {
+    pub(super) fn new(
+        op: &'static DriftOperator,
+        coupling: &FrozenCoupling,
+    ) -> Option<FrozenSolver> {
+        let lambda_of = |block: &EigenBlock| match *block {
+            EigenBlock::Real { lambda, .. } => (lambda, 0.0),
+            EigenBlock::Pair { lambda, .. } => lambda,
+        };
+        if let Some(eigen) = &coupling.eigen {
+            let blocks = eigen.blocks();
+            let mut factors = Vec::with_capacity(op.blocks.len() * blocks.len());
+            for drift in &op.blocks {
+                let lambda = lambda_of(drift);
+                for block in blocks {
+                    let mu = lambda_of(block);
+                    let one_minus = |m: Complex| {
+                        let p = complex_mul(m, lambda);
+                        complex_recip((1.0 - p.0, -p.1))
+                    };
+                    let pair = [one_minus(mu), one_minus((mu.0, -mu.1))];
+                    if pair.iter().any(|z| !(z.0.is_finite() && z.1.is_finite())) {
+                        return None;
+                    }
+                    factors.push(pair);
+                }
+            }
+            return Some(FrozenSolver {
+                op,
+                to_basis: *eigen.p_inverse_transpose(),
+                from_basis: *eigen.p_transpose(),
+                columns: ColumnSolve::Diagonal {
+                    coupling: blocks.to_vec(),
+                    factors,
+                },
+            });
+        }
+        let schur = &coupling.schur;
         let shifts = op
             .blocks
             .iter()
-            .map(|block| match *block {
-                DriftBlock::Real { lambda, .. } => schur.shifted((lambda, 0.0)),
-                DriftBlock::Pair { lambda, .. } => schur.shifted(lambda),
-            })
+            .map(|block| schur.shifted(lambda_of(block)))
             .collect::<Option<Vec<_>>>()?;
         Some(FrozenSolver {
             op,
-            schur: schur.clone(),
-            q_transpose: schur.q().transpose(),
-            shifts,
+            to_basis: *schur.q(),
+            from_basis: schur.q().transpose(),
+            columns: ColumnSolve::Triangular {
+                schur: Box::new(schur.clone()),
+                shifts,
+            },
         })
     }
 
@@ -99,25 +183,77 @@ impl FrozenSolver {
         out: &mut [JointVector],
     ) {
         let op = self.op;
-        let q = self.schur.q();
-        // W = Q^T G E^T V.
+        // W = B^{-1} G E^T V, B = P or Q.
         apply(&op.vt_e, g, work);
         for w in work.iter_mut() {
-            *w = q.transpose_mul_vector(w);
+            *w = self.to_basis.transpose_mul_vector(w);
         }
-        for (block, shift) in op.blocks.iter().zip(&self.shifts) {
-            match *block {
-                DriftBlock::Real { k, .. } => self.schur.solve_shifted_real(shift, &mut work[k]),
-                DriftBlock::Pair { k, .. } => {
-                    let (re, im) = work[k..].split_at_mut(1);
-                    self.schur.solve_shifted(shift, &mut re[0], &mut im[0]);
+        match &self.columns {
+            ColumnSolve::Diagonal { coupling, factors } => {
+                for (drift, row) in op.blocks.iter().zip(factors.chunks_exact(coupling.len())) {
+                    for (block, f) in coupling.iter().zip(row) {
+                        divide_block(work, drift, block, f);
+                    }
+                }
+            }
+            ColumnSolve::Triangular { schur, shifts } => {
+                for (block, shift) in op.blocks.iter().zip(shifts) {
+                    match *block {
+                        EigenBlock::Real { k, .. } => schur.solve_shifted_real(shift, &mut work[k]),
+                        EigenBlock::Pair { k, .. } => {
+                            let (re, im) = work[k..].split_at_mut(1);
+                            schur.solve_shifted(shift, &mut re[0], &mut im[0]);
+                        }
+                    }
                 }
             }
         }
-        // X = Q W V^{-1}.
+        // X = B W V^{-1}.
         apply(&op.v_inv_t, work, out);
         for x in out.iter_mut() {
-            *x = self.q_transpose.transpose_mul_vector(x);
+            *x = self.from_basis.transpose_mul_vector(x);
+        }
+    }
+}
+
+/// `Z_b <- (Z_b - M_b Z_b Lambda_b)^{-1}`-solved in place for one block `M_b` of the
+/// coupling (rows of `z`, the joints) and one block `Lambda_b` of the drift (columns, `z[k]`
+/// being column `k`), with `f` the factors of [`ColumnSolve::Diagonal`]. Writing a pair
+/// block as `a 1 + b J` with `J = [[0, 1], [-1, 0]]`, which multiplies like `a + i b`:
+/// - real `mu`, real `lambda`: `z / (1 - mu lambda)`;
+/// - real `mu`, pair `lambda` on columns `k, k+1`: `w = z_k + i z_{k+1}` becomes
+///   `w / (1 - mu lambda)`, since `(Z Lambda_b)` is `lambda w`;
+/// - pair `mu` on rows `p, p+1`, real `lambda`: `w = z_p + i z_{p+1}` becomes
+///   `w / (1 - conj(mu) lambda)`, since `M_b z` is `conj(mu) w`;
+/// - both pairs: the `2 x 2` block splits into a part commuting with `J`,
+///   `u 1 + v J ~ u + i v`, scaled by `1 / (1 - mu lambda)`, and an anticommuting part
+///   `K (s 1 + t J)`, `K = diag(1, -1)`, scaled by `1 / (1 - conj(mu) lambda)` (as
+///   `M_b K = K conj(M_b)`).
+#[inline(always)]
+fn divide_block(
+    z: &mut [JointVector],
+    drift: &EigenBlock,
+    coupling: &EigenBlock,
+    f: &[Complex; 2],
+) {
+    match (*drift, *coupling) {
+        (EigenBlock::Real { k, .. }, EigenBlock::Real { k: p, .. }) => z[k][p] *= f[0].0,
+        (EigenBlock::Pair { k, .. }, EigenBlock::Real { k: p, .. }) => {
+            let w = complex_mul(f[0], (z[k][p], z[k + 1][p]));
+            (z[k][p], z[k + 1][p]) = w;
+        }
+        (EigenBlock::Real { k, .. }, EigenBlock::Pair { k: p, .. }) => {
+            let w = complex_mul(f[1], (z[k][p], z[k][p + 1]));
+            (z[k][p], z[k][p + 1]) = w;
+        }
+        (EigenBlock::Pair { k, .. }, EigenBlock::Pair { k: p, .. }) => {
+            let (z11, z12, z21, z22) = (z[k][p], z[k + 1][p], z[k][p + 1], z[k + 1][p + 1]);
+            let (u, v) = complex_mul(f[0], (0.5 * (z11 + z22), 0.5 * (z12 - z21)));
+            let (s, t) = complex_mul(f[1], (0.5 * (z11 - z22), 0.5 * (z12 + z21)));
+            z[k][p] = u + s;
+            z[k + 1][p + 1] = u - s;
+            z[k + 1][p] = v + t;
+            z[k][p + 1] = t - v;
         }
     }
 }
@@ -142,27 +278,135 @@ mod tests {
             .collect()
     }
 
+    /// Couplings for both column solves: complex pairs and real eigenvalues (some left in
+    /// 2 x 2 Schur blocks: the symmetric one) take the eigen form; a Jordan block and zero
+    /// (repeated eigenvalues) the Schur form.
+    fn couplings() -> Vec<(JointMatrix, bool)> {
+        let n = 4;
+        let mixed = JointMatrix::from_fn(n, |i, j| {
+            0.3 * (i as f64 - j as f64) + 0.1 * (i + 2 * j) as f64 / 3.0
+        });
+        let symmetric = JointMatrix::from_fn(n, |i, j| 0.2 * ((i + j) as f64).cos());
+        let skew = JointMatrix::from_fn(n, |i, j| {
+            0.4 * (i as f64 - j as f64) * ((i * j) as f64 + 0.5).sin()
+        });
+        let jordan = JointMatrix::from_fn(n, |i, j| match (i, j) {
+            (0, 0) | (1, 1) => 0.3,
+            (0, 1) => 0.5,
+            (2, 3) => 0.2,
+            (2, 2) => -0.4,
+            (3, 3) => 0.1,
+            _ => 0.0,
+        });
+        vec![
+            (mixed, true),
+            (symmetric, true),
+            (skew, true),
+            (jordan, false),
+            (JointMatrix::zeros(n), false),
+        ]
+    }
+
     #[test]
     fn the_frozen_solve_inverts_the_constant_coefficient_operator() {
-        for degree in [6, 11, 20] {
-            let grid = ChebyshevGrid::cached(degree).unwrap();
-            let n = 3;
-            let a = JointMatrix::from_fn(n, |i, j| {
-                0.3 * (i as f64 - j as f64) + 0.1 * (i + 2 * j) as f64 / 3.0
-            });
-            let g: Vec<JointVector> = (0..degree - 1)
-                .map(|k| JointVector::from_fn(n, |i| ((k * 3 + i) as f64).sin()))
-                .collect();
-            let mut x = g.clone();
-            let mut work = g.clone();
-            FrozenSolver::new(grid.drift().unwrap(), &RealSchur::new(&a).unwrap())
-                .unwrap()
-                .solve(&g, &mut work, &mut x);
-            for (lhs, gi) in operator(grid, &a, &x).iter().zip(&g) {
-                assert!(
-                    lhs.sub(gi).max_abs() < 1e-10,
-                    "degree {degree}: {lhs:?} vs {gi:?}"
+        let mut pair_blocks = 0;
+        for (a, diagonal) in couplings() {
+            let n = a.dim();
+            let coupling = FrozenCoupling::new(&a).unwrap();
+            assert_eq!(coupling.eigen.is_some(), diagonal, "{a:?}");
+            if let Some(e) = &coupling.eigen {
+                pair_blocks += e
+                    .blocks()
+                    .iter()
+                    .filter(|b| matches!(b, EigenBlock::Pair { .. }))
+                    .count();
+            }
+            for degree in [6, 11, 20] {
+                let grid = ChebyshevGrid::cached(degree).unwrap();
+                let g: Vec<JointVector> = (0..degree - 1)
+                    .map(|k| JointVector::from_fn(n, |i| ((k * 3 + i) as f64).sin()))
+                    .collect();
+                let mut x = g.clone();
+                let mut work = g.clone();
+                let solver = FrozenSolver::new(grid.drift().unwrap(), &coupling).unwrap();
+                assert_eq!(
+                    matches!(solver.columns, ColumnSolve::Diagonal { .. }),
+                    diagonal
                 );
+                solver.solve(&g, &mut work, &mut x);
+                for (lhs, gi) in operator(grid, &a, &x).iter().zip(&g) {
+                    assert!(
+                        lhs.sub(gi).max_abs() < 1e-10,
+                        "degree {degree}, {a:?}: {lhs:?} vs {gi:?}"
+                    );
+                }
+            }
+        }
+        // Pairs of the coupling meet the grid's real eigenvalues and its pairs.
+        assert!(pair_blocks >= 2, "{pair_blocks} complex pairs");
+    }
+
+    /// The block as a dense `size x size` matrix (`[[a, b], [-b, a]]` for a pair).
+    fn dense(block: &EigenBlock) -> JointMatrix {
+        match *block {
+            EigenBlock::Real { lambda, .. } => JointMatrix::from_fn(1, |_, _| lambda),
+            EigenBlock::Pair { lambda: (a, b), .. } => {
+                JointMatrix::from_fn(2, |i, j| [[a, b], [-b, a]][i][j])
+            }
+        }
+    }
+
+    #[test]
+    fn each_block_division_inverts_its_block_of_the_sylvester_operator() {
+        let drifts = [
+            EigenBlock::Real { k: 0, lambda: 0.37 },
+            EigenBlock::Pair {
+                k: 0,
+                lambda: (0.2, 0.7),
+            },
+        ];
+        let couplings = [
+            EigenBlock::Real { k: 0, lambda: -0.6 },
+            EigenBlock::Pair {
+                k: 0,
+                lambda: (0.3, 0.9),
+            },
+        ];
+        for drift in &drifts {
+            for coupling in &couplings {
+                let (l, m) = (dense(drift), dense(coupling));
+                let (cols, rows) = (l.dim(), m.dim());
+                // Z: rows are the coupling's index, columns (vectors) the drift's.
+                let z: Vec<JointVector> = (0..cols)
+                    .map(|k| JointVector::from_fn(rows, |p| 0.3 + (k * 2 + p) as f64 * 0.45))
+                    .collect();
+                // R = Z - M Z Lambda, entry (p, k).
+                let mut r: Vec<JointVector> = z.clone();
+                for k in 0..cols {
+                    for p in 0..rows {
+                        let mzl: f64 = (0..rows)
+                            .flat_map(|q| (0..cols).map(move |j| (q, j)))
+                            .map(|(q, j)| m.get(p, q) * z[j][q] * l.get(j, k))
+                            .sum();
+                        r[k][p] -= mzl;
+                    }
+                }
+                let mu = |b: &EigenBlock| match *b {
+                    EigenBlock::Real { lambda, .. } => (lambda, 0.0),
+                    EigenBlock::Pair { lambda, .. } => lambda,
+                };
+                let lambda = mu(drift);
+                let f = [mu(coupling), (mu(coupling).0, -mu(coupling).1)].map(|m| {
+                    let p = complex_mul(m, lambda);
+                    complex_recip((1.0 - p.0, -p.1))
+                });
+                divide_block(&mut r, drift, coupling, &f);
+                for (got, want) in r.iter().zip(&z) {
+                    assert!(
+                        got.sub(want).max_abs() < 1e-14,
+                        "{drift:?} x {coupling:?}: {got:?} vs {want:?}"
+                    );
+                }
             }
         }
     }

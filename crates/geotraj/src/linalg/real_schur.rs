@@ -102,6 +102,11 @@ impl RealSchur {
         &self.t
     }
 
+    /// The diagonal blocks of `T` as (first row, size 1 or 2), in order.
+    pub fn blocks(&self) -> &[(usize, usize)] {
+        &self.blocks[..self.block_count]
+    }
+
     /// The inverted diagonal blocks of `I - lambda T`; `None` when one is singular (or its
     /// inverse not finite): `1 / lambda` is then an eigenvalue of `A`.
     pub fn shifted(&self, lambda: Complex) -> Option<ShiftedBlocks> {
