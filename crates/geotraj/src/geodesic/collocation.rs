@@ -238,9 +238,10 @@ fn singular_at(s: f64, q: &JointVector, reciprocal_condition: f64, threshold: f6
 }
 
 impl MetricSamples {
-    /// `G` at the nodes of the degree-[`METRIC_DEGREE`] grid (of `grid` itself when that is
-    /// no finer), along the interpolant through `q` on `grid`; the ends are taken from
-    /// `previous` when it has them. Whether `G` is singular is judged at the collocation nodes,
+    /// `G` at the nodes of the degree-[`METRIC_DEGREE`] grid ([`FIRST_METRIC_DEGREE`] without
+    /// `previous` samples; of `grid` itself when that is no finer), along the interpolant
+    /// through `q` on `grid`; the ends, which never move, are taken from `previous` when there
+    /// are such samples. Whether `G` is singular is judged at the collocation nodes,
     /// by [`MetricSamples::inverse_at_nodes`].
     fn along(
         robot: &Robot,
@@ -249,7 +250,12 @@ impl MetricSamples {
         q: &[JointVector],
         previous: Option<&MetricSamples>,
     ) -> MetricSamples {
-        let coarse = match ChebyshevGrid::cached(METRIC_DEGREE) {
+        let degree = if previous.is_some() {
+            METRIC_DEGREE
+        } else {
+            FIRST_METRIC_DEGREE
+        };
+        let coarse = match ChebyshevGrid::cached(degree) {
             Some(c) if c.degree() < grid.degree() => c,
             _ => grid,
         };
@@ -258,9 +264,9 @@ impl MetricSamples {
         let mut fresh = 0;
         for (k, &s) in coarse.nodes().iter().enumerate() {
             // The ends of the path never move: their samples are kept.
-            if let Some(p) = previous.filter(|p| std::ptr::eq(p.grid, coarse)) {
+            if let Some(p) = previous {
                 if k == 0 || k == last {
-                    g.push(p.g[k]);
+                    g.push(if k == 0 { p.g[0] } else { p.g[p.g.len() - 1] });
                     continue;
                 }
             }
@@ -362,6 +368,12 @@ struct Stage<'a> {
 const REFRESH_DISTANCE: f64 = 1e-2;
 /// The degree of the grid on which `G` is evaluated exactly (interpolated in between).
 const METRIC_DEGREE: usize = 4;
+/// The same for the first samples, along the joint line: the first step moves the path far
+/// from them (see [`REFRESH_DISTANCE`]), and a cubic through them preconditions that step as
+/// well as a quartic (measured: the same iterations on the Panda's move and one evaluation
+/// fewer; over 30 random moves on each shared URDF, 2 to 4 fewer evaluations on average).
+/// Degree 2 saved one more on the Panda but lost a KR16 move to the shooting fallback.
+const FIRST_METRIC_DEGREE: usize = 3;
 
 impl<'a> Stage<'a> {
     /// The first stage on `grid` from node values `q`: samples `G`, inverts it at the nodes and
