@@ -16,8 +16,9 @@
 //! ([`super::frozen_linearization`]). Without `A` this is Picard's iteration `Q'' = f(Q, Q')`,
 //! which contracts by about `|Gamma(v, .)| / pi` per step (0.2 to 0.3 on the Panda's kinetic move);
 //! with it, 0.05 to 0.08. Anderson mixing (Walker and Ni, SIAM J. Numer. Anal. 49, 2011) takes a
-//! little more off. `G` is evaluated exactly on a coarse grid of degree [`METRIC_DEGREE`] along the
-//! path, interpolated to the first grid's nodes and inverted there; a finer grid interpolates those
+//! little more off. `G` is evaluated exactly on a coarse grid along the path (of degree
+//! [`FIRST_METRIC_DEGREE`] on the joint line, [`METRIC_DEGREE`] later), interpolated to the
+//! first grid's nodes and inverted there; a finer grid interpolates those
 //! inverses (`G` only preconditions, and `G(q(s))` is as smooth as the path). `G` is sampled again
 //! when the path has moved [`REFRESH_DISTANCE`] since.
 //!

@@ -10,10 +10,10 @@
 //! contracts by 0.05 to 0.08. `A` enters exactly through the block-diagonal eigen form of the
 //! grid's first-derivative operator ([`super::chebyshev::DriftOperator`]) and that of `A`
 //! itself ([`RealEigen`], one per path, shared by every grid): with both diagonal, the
-//! Sylvester equation falls apart into one complex division per pair of eigenvalues. An `A`
-//! with a repeated eigenvalue (zero, for the joint metric) has no well-conditioned eigenvector
-//! basis; its real Schur form ([`RealSchur`]) is used instead, with one quasi-triangular back
-//! substitution per eigenvalue of the grid's operator. The position term
+//! Sylvester equation falls apart into one complex division per pair of eigenvalues. Where
+//! [`RealEigen`] finds no well-conditioned eigenvector basis (a defective `A`, or a repeated
+//! eigenvalue such as the joint metric's `A = 0`), the real Schur form ([`RealSchur`]) is used
+//! instead, with one quasi-triangular back substitution per eigenvalue of the grid's operator. The position term
 //! `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it saved two
 //! iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions
 //! per solve), so it is left out. Frozen at the middle too and swept once or twice per step
@@ -216,8 +216,8 @@ impl FrozenSolver {
     }
 }
 
-/// `Z_b <- (Z_b - M_b Z_b Lambda_b)^{-1}`-solved in place for one block `M_b` of the
-/// coupling (rows of `z`, the joints) and one block `Lambda_b` of the drift (columns, `z[k]`
+/// Solves `Z_b - M_b Z_b Lambda_b = R_b` for `Z_b`, overwriting `R_b` (held in `z`), for one
+/// block `M_b` of the coupling (rows of `z`, the joints) and one block `Lambda_b` of the drift (columns, `z[k]`
 /// being column `k`), with `f` the factors of [`ColumnSolve::Diagonal`]. Writing a pair
 /// block as `a 1 + b J` with `J = [[0, 1], [-1, 0]]`, which multiplies like `a + i b`:
 /// - real `mu`, real `lambda`: `z / (1 - mu lambda)`;
@@ -278,15 +278,17 @@ mod tests {
             .collect()
     }
 
-    /// Couplings for both column solves: complex pairs and real eigenvalues (some left in
-    /// 2 x 2 Schur blocks: the symmetric one) take the eigen form; a Jordan block and zero
-    /// (repeated eigenvalues) the Schur form.
+    /// Couplings for both column solves: with distinct eigenvalues, complex pairs and real
+    /// ones (the symmetric one), the eigen form; a Jordan block and zero the Schur form.
     fn couplings() -> Vec<(JointMatrix, bool)> {
         let n = 4;
+        // Low-rank parts plus distinct diagonals: distinct eigenvalues.
+        let diagonal = |i: usize, j: usize| if i == j { 0.1 * i as f64 } else { 0.0 };
         let mixed = JointMatrix::from_fn(n, |i, j| {
-            0.3 * (i as f64 - j as f64) + 0.1 * (i + 2 * j) as f64 / 3.0
+            0.3 * (i as f64 - j as f64) + 0.1 * (i + 2 * j) as f64 / 3.0 + diagonal(i, j)
         });
-        let symmetric = JointMatrix::from_fn(n, |i, j| 0.2 * ((i + j) as f64).cos());
+        let symmetric =
+            JointMatrix::from_fn(n, |i, j| 0.2 * ((i + j) as f64).cos() + diagonal(i, j));
         let skew = JointMatrix::from_fn(n, |i, j| {
             0.4 * (i as f64 - j as f64) * ((i * j) as f64 + 0.5).sin()
         });

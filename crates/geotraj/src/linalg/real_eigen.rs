@@ -1,5 +1,5 @@
-//! The real block-diagonal eigen form `A = P Lambda P^{-1}` of a small joint-space matrix with
-//! distinct eigenvalues, from its real Schur form: a real eigenvalue `mu` is a 1 x 1 block
+//! The real block-diagonal eigen form `A = P Lambda P^{-1}` of a small diagonalizable
+//! joint-space matrix, from its real Schur form: a real eigenvalue `mu` is a 1 x 1 block
 //! with its eigenvector as a column of `P`; a complex pair `mu = a + i b` (`b > 0`) with
 //! eigenvector `x` is the block `[[a, b], [-b, a]]` on the columns `Re x`, `Im x`
 //! (`A [Re x, Im x] = [Re x, Im x] [[a, b], [-b, a]]`). The eigenvectors of the
@@ -17,8 +17,9 @@ use super::lu::inverse;
 use super::real_schur::RealSchur;
 
 /// The largest 1-norm condition number of an eigenvector matrix `P` that is accepted: beyond
-/// it an eigenvalue is taken as repeated (a Jordan block has no basis of eigenvectors, and a
-/// nearly repeated eigenvalue an ill-conditioned one).
+/// it the basis is taken as lost (a Jordan block has no basis of eigenvectors, and a nearly
+/// defective matrix an ill-conditioned one). Measured: the grids' drift operators have 27 at
+/// degree 20 and 194 at degree 128; a 2 x 2 Jordan block perturbed by 1e-6 has 2e6.
 pub const MAX_EIGENVECTOR_CONDITION: f64 = 1e8;
 
 /// One diagonal block of a real block-diagonal eigen form.
@@ -118,9 +119,12 @@ pub struct RealEigen {
 }
 
 impl RealEigen {
-    /// The eigen form of the matrix whose real Schur form is `schur`; `None` when an
-    /// eigenvalue is (nearly) repeated: a diagonal block of `T` singular at a later
-    /// eigenvalue, or `P` with a 1-norm condition above [`MAX_EIGENVECTOR_CONDITION`].
+    /// The eigen form of the matrix whose real Schur form is `schur`; `None` when no
+    /// well-conditioned basis of eigenvectors is found: the back substitution divides by a
+    /// diagonal block of `T` that is singular at a later eigenvalue (always for a Jordan
+    /// block; for a repeated eigenvalue of a diagonalizable matrix, such as zero, whenever
+    /// rounding leaves the diagonal entries equal), or `P` has a 1-norm condition above
+    /// [`MAX_EIGENVECTOR_CONDITION`].
     pub fn new(schur: &RealSchur) -> Option<RealEigen> {
         let t = schur.t();
         let n = t.dim();
@@ -170,6 +174,8 @@ impl RealEigen {
             // A 2 x 2 block with two real eigenvalues (the Schur iteration leaves these
             // too): one real eigenvector each, `(b, lambda - a)` or `(lambda - d, c)`,
             // whichever is longer.
+            // (Either root is accurate to rounding relative to |T|, which is all the entries
+            // determine.)
             let mean = 0.5 * (a + d);
             let root = ((0.5 * (a - d)).powi(2) + b * c).max(0.0).sqrt();
             for (offset, lambda) in [mean + root, mean - root].into_iter().enumerate() {
@@ -363,5 +369,11 @@ mod tests {
             let schur = RealSchur::new(&a).unwrap();
             assert!(RealEigen::new(&schur).is_none(), "{a:?}");
         }
+        // Nearly defective: accepted while the eigenvector condition stays below the bound,
+        // refused by the bound beyond it (no division by zero here).
+        let near_jordan =
+            |gap: f64| JointMatrix::from_fn(2, |i, j| [[0.3, 1.0], [0.0, 0.3 + gap]][i][j]);
+        assert!(RealEigen::new(&RealSchur::new(&near_jordan(1e-6)).unwrap()).is_some());
+        assert!(RealEigen::new(&RealSchur::new(&near_jordan(1e-10)).unwrap()).is_none());
     }
 }
