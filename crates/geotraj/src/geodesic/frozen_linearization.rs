@@ -71,8 +71,9 @@ pub(super) fn velocity_coupling(
 }
 
 /// The frozen coupling `A` in the forms the frozen solve uses, computed once per path and
-/// shared by every grid: its real Schur form `A = Q T_A Q^T` and, when its eigenvalues are
-/// distinct (the usual case), its eigen form `A = P M P^{-1}` ([`RealEigen`]).
+/// shared by every grid: its real Schur form `A = Q T_A Q^T` and, when it has a
+/// well-conditioned basis of eigenvectors (the usual case), its eigen form `A = P M P^{-1}`
+/// ([`RealEigen`]).
 #[derive(Clone, Debug)]
 pub(super) struct FrozenCoupling {
     schur: RealSchur,
@@ -98,7 +99,7 @@ enum ColumnSolve {
         coupling: Vec<EigenBlock>,
         factors: Vec<[Complex; 2]>,
     },
-    /// With `A = Q T_A Q^T` (when `A` has a repeated eigenvalue): per eigenvalue `lambda`,
+    /// With `A = Q T_A Q^T` (when [`RealEigen`] refused `A`): per eigenvalue `lambda`,
     /// the inverted diagonal blocks of `I - lambda T_A` for a quasi-triangular back
     /// substitution.
     Triangular {
