@@ -91,10 +91,6 @@ impl DriftOperator {
         let st = (&e * &d).transpose();
         let scale = st.amax();
         let (u, t) = nalgebra::linalg::Schur::try_new(st.clone(), 1e-15 * scale, 10_000)?.unpack();
-        let t_rows: Vec<f64> = (0..m)
-            .flat_map(|i| (0..m).map(move |j| (i, j)))
-            .map(|(i, j)| t[(i, j)])
-            .collect();
         let mut spans = Vec::new();
         let mut k = 0;
         while k < m {
@@ -114,14 +110,7 @@ impl DriftOperator {
             } else {
                 complex_pair_of_block(t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)])?
             };
-            let x = quasi_triangular_eigenvector(
-                |i, j| t_rows[i * m + j],
-                m,
-                &spans,
-                index,
-                lambda,
-                p,
-            )?;
+            let x = quasi_triangular_eigenvector(|i, j| t[(i, j)], m, &spans, index, lambda, p)?;
             // The eigenvector of S^T is U x, scaled to unit length.
             let column: Vec<Complex> = (0..m)
                 .map(|i| {

@@ -13,10 +13,10 @@
 //! Sylvester equation falls apart into one complex division per pair of eigenvalues. Where
 //! [`RealEigen`] finds no well-conditioned eigenvector basis (a defective `A`, or a repeated
 //! eigenvalue such as the joint metric's `A = 0`), the real Schur form ([`RealSchur`]) is used
-//! instead, with one quasi-triangular back substitution per eigenvalue of the grid's operator. The position term
-//! `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it saved two
-//! iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions
-//! per solve), so it is left out. Frozen at the middle too and swept once or twice per step
+//! instead, with one quasi-triangular back substitution per eigenvalue of the grid's operator.
+//! The position term `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it
+//! saved two iterations of eleven but cost more than it saved (2.90 against 2.81 million
+//! instructions per solve), so it is left out. Frozen at the middle too and swept once or twice per step
 //! (measured again in the fourth session), it lowered the degree-10 contraction from about
 //! 0.05 to 0.03 but not the iteration count, and left the degree-20 contraction (0.026) as it
 //! was: what limits the fine grid is neither `B` there nor the accuracy of `G^{-1}` (exact `G`

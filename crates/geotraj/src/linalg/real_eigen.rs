@@ -107,7 +107,7 @@ pub(crate) fn quasi_triangular_eigenvector(
     Some(x)
 }
 
-/// `A = P Lambda P^{-1}` for a joint-space matrix with distinct eigenvalues.
+/// `A = P Lambda P^{-1}` for a diagonalizable joint-space matrix.
 #[derive(Clone, Debug)]
 pub struct RealEigen {
     /// `P^T`: `P x` is `p_transpose.transpose_mul_vector(x)`.
@@ -173,9 +173,8 @@ impl RealEigen {
             }
             // A 2 x 2 block with two real eigenvalues (the Schur iteration leaves these
             // too): one real eigenvector each, `(b, lambda - a)` or `(lambda - d, c)`,
-            // whichever is longer.
-            // (Either root is accurate to rounding relative to |T|, which is all the entries
-            // determine.)
+            // whichever is longer. Either root is accurate to rounding relative to `|T|`,
+            // which is all the entries determine.
             let mean = 0.5 * (a + d);
             let root = ((0.5 * (a - d)).powi(2) + b * c).max(0.0).sqrt();
             for (offset, lambda) in [mean + root, mean - root].into_iter().enumerate() {
@@ -212,32 +211,19 @@ impl RealEigen {
                 }
             }
         }
-        let p_inverse_transpose = inverse(&p)?.transpose();
+        // `inverse` refuses a non-finite result, so both norms are finite.
+        let p_inverse = inverse(&p)?;
         let one_norm = |m: &JointMatrix| {
             (0..n)
                 .map(|j| (0..n).map(|i| m.get(i, j).abs()).sum::<f64>())
                 .fold(0.0, f64::max)
         };
-        // The 1-norm of P^{-1} is the infinity norm of its transpose.
-        let inverse_norm = (0..n)
-            .map(|i| {
-                p_inverse_transpose
-                    .row(i)
-                    .iter()
-                    .map(|v| v.abs())
-                    .sum::<f64>()
-            })
-            .fold(0.0, f64::max);
-        let condition = one_norm(&p) * inverse_norm;
-        if !condition.is_finite()
-            || condition > MAX_EIGENVECTOR_CONDITION
-            || !p_inverse_transpose.is_finite()
-        {
+        if one_norm(&p) * one_norm(&p_inverse) > MAX_EIGENVECTOR_CONDITION {
             return None;
         }
         Some(RealEigen {
             p_transpose: p.transpose(),
-            p_inverse_transpose,
+            p_inverse_transpose: p_inverse.transpose(),
             blocks,
             block_count,
         })
