@@ -12,9 +12,17 @@ use crate::robot::Robot;
 ///
 /// Fails with [`Error::JointCount`] when `q` has the wrong length and
 /// [`Error::MissingInertial`] when a moving link has no mass properties.
+// The closure, unlike the function item's call shim, can be marked `#[inline(always)]`, which
+// compiles CRBA into the chain's AVX copy (`crate::linalg::instruction_set`).
+#[allow(clippy::redundant_closure)]
 pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
     check_configuration(robot, q)?;
-    Ok(SpatialChain::with(robot, q, composite_rigid_body))
+    Ok(SpatialChain::with(
+        robot,
+        q,
+        #[inline(always)]
+        |chain| composite_rigid_body(chain),
+    ))
 }
 
 /// The composite-rigid-body algorithm on a chain in one fixed frame.
@@ -25,6 +33,7 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 /// `M_ji = M_ij = S_j^T I^c_i S_i` for `j <= i`: the joint-`j` force needed to give the
 /// composite body `i` the unit motion `S_i`. Cost: `n` inertia-times-motion products and
 /// `n (n + 1) / 2` six-dimensional dot products.
+#[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let n = chain.dof();
     let mut m = JointMatrix::zeros(n);

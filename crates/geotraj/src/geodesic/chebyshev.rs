@@ -9,6 +9,7 @@
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
 use crate::linalg::complex::Complex;
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::real_eigen::{
     complex_pair_of_block, quasi_triangular_eigenvector, MAX_EIGENVECTOR_CONDITION,
 };
@@ -307,6 +308,13 @@ impl ChebyshevGrid {
     /// the second kind with weights `(-1)^j delta_j`, `delta_0 = delta_N = 1/2`
     /// (Berrut and Trefethen, SIAM Review 46, 2004, eq. 5.2; stable for any `s`).
     pub fn interpolate(&self, values: &[JointVector], s: f64) -> JointVector {
+        fastest!(self.interpolate_kernel(values, s))
+    }
+
+    /// [`ChebyshevGrid::interpolate`], compiled into each copy of
+    /// [`crate::linalg::instruction_set`]'s kernels.
+    #[inline(always)]
+    fn interpolate_kernel(&self, values: &[JointVector], s: f64) -> JointVector {
         let n = values[0].len();
         let mut num = JointVector::zeros(n);
         let mut den = 0.0;
@@ -352,6 +360,13 @@ impl ChebyshevGrid {
     /// the interpolant through `values`, over the components. For a resolved function it
     /// bounds the interpolation error (the coefficients decay geometrically).
     pub fn tail(&self, values: &[JointVector]) -> f64 {
+        fastest!(self.tail_kernel(values))
+    }
+
+    /// [`ChebyshevGrid::tail`], compiled into each copy of [`crate::linalg::instruction_set`]'s
+    /// kernels.
+    #[inline(always)]
+    fn tail_kernel(&self, values: &[JointVector]) -> f64 {
         let n = self.degree as f64;
         let mut last = [JointVector::zeros(values[0].len()); 2];
         for (row, out) in self.tail_rows.iter().zip(&mut last) {
@@ -370,11 +385,11 @@ impl ChebyshevGrid {
 /// matrix product, two rows at a time (each `values_j` loaded once for both) in lanes of 4,
 /// 8 or 12 as the vectors' length needs.
 pub(crate) fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
-    match values.first().map_or(0, |v| v.len()) {
+    fastest!(match values.first().map_or(0, |v| v.len()) {
         0..=4 => apply_lanes::<4>(a, values, out),
         5..=8 => apply_lanes::<8>(a, values, out),
         _ => apply_lanes::<{ crate::linalg::MAX_JOINTS }>(a, values, out),
-    }
+    })
 }
 
 #[inline(always)]

@@ -34,6 +34,7 @@ use super::chebyshev::ChebyshevGrid;
 use super::frozen_linearization::{velocity_coupling, FrozenCoupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::spd_inverse::spd_inverse_in_place;
 use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::{
@@ -299,12 +300,15 @@ impl MetricSamples {
         // Interpolated and inverted in place.
         let mut out = vec![JointMatrix::zeros(self.g[0].dim()); grid.nodes().len()];
         for (i, (&s, g)) in grid.nodes().iter().zip(out.iter_mut()).enumerate() {
-            self.grid.interpolation_weights(s, &mut weights);
-            // Where the grids share a node, one weight is 1 and the others 0.
-            for (w, gj) in weights.iter().zip(&self.g).filter(|(w, _)| **w != 0.0) {
-                g.accumulate(*w, gj);
-            }
-            match spd_inverse_in_place(g) {
+            let inverted = fastest!({
+                self.grid.interpolation_weights(s, &mut weights);
+                // Where the grids share a node, one weight is 1 and the others 0.
+                for (w, gj) in weights.iter().zip(&self.g).filter(|(w, _)| **w != 0.0) {
+                    g.accumulate(*w, gj);
+                }
+                spd_inverse_in_place(g)
+            });
+            match inverted {
                 Ok(reciprocal_condition) if reciprocal_condition >= threshold => {}
                 _ => {
                     let mut exact = metric_tensor(robot, metric, &q[i]);
@@ -326,13 +330,15 @@ fn interpolate_matrices(
 ) -> Vec<JointMatrix> {
     let mut weights = vec![0.0; values.len()];
     let mut out = vec![JointMatrix::zeros(values[0].dim()); to.nodes().len()];
-    for (&s, m) in to.nodes().iter().zip(out.iter_mut()) {
-        from.interpolation_weights(s, &mut weights);
-        // Nested grids share nodes, where one weight is 1 and the others 0.
-        for (w, v) in weights.iter().zip(values).filter(|(w, _)| **w != 0.0) {
-            m.accumulate(*w, v);
+    fastest!({
+        for (&s, m) in to.nodes().iter().zip(out.iter_mut()) {
+            from.interpolation_weights(s, &mut weights);
+            // Nested grids share nodes, where one weight is 1 and the others 0.
+            for (w, v) in weights.iter().zip(values).filter(|(w, _)| **w != 0.0) {
+                m.accumulate(*w, v);
+            }
         }
-    }
+    });
     out
 }
 
@@ -512,8 +518,28 @@ impl<'a> Stage<'a> {
         self.grid.differentiate(&self.q, &mut self.v);
         // The residual needs the acceleration at the interior nodes only.
         self.grid.second_derivative_inside(&self.q, &mut self.a);
-        // Two nodes at a time (one paired Newton-Euler pass for the kinetic term), the last
-        // alone when the count is odd.
+        fastest!(self.residual_corrections(n));
+        self.evaluations += n - 1;
+        match &self.frozen {
+            Some(f) => f.solve(&self.da, &mut self.work, &mut self.dq),
+            None => self.grid.solve_interior(&self.da, &mut self.dq),
+        }
+        let dof = self.robot.dof();
+        let mut size = 0.0_f64;
+        for (chunk, d) in out.chunks_exact_mut(dof).zip(&self.dq) {
+            chunk.copy_from_slice(d);
+            size = size.max(d.max_abs());
+        }
+        self.moved += size;
+        Ok(size)
+    }
+
+    /// `dA_i = -G^{-T}_i r_i` at the interior nodes `i = 1..n` from the residuals `r_i` of
+    /// the current path (velocities and accelerations already taken), into `self.da`: two
+    /// nodes at a time (one paired Newton-Euler pass for the kinetic term), the last alone
+    /// when the count is odd.
+    #[inline(always)]
+    fn residual_corrections(&mut self, n: usize) {
         let mut i = 1;
         while i < n {
             if i + 1 < n {
@@ -536,19 +562,6 @@ impl<'a> Stage<'a> {
                 i += 1;
             }
         }
-        self.evaluations += n - 1;
-        match &self.frozen {
-            Some(f) => f.solve(&self.da, &mut self.work, &mut self.dq),
-            None => self.grid.solve_interior(&self.da, &mut self.dq),
-        }
-        let dof = self.robot.dof();
-        let mut size = 0.0_f64;
-        for (chunk, d) in out.chunks_exact_mut(dof).zip(&self.dq) {
-            chunk.copy_from_slice(d);
-            size = size.max(d.max_abs());
-        }
-        self.moved += size;
-        Ok(size)
     }
 
     /// Iterates until the correction is below `target` (or, with `until_resolved`, below a

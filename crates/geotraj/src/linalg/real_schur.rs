@@ -6,6 +6,7 @@
 //! equations).
 
 use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, Complex};
+use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
 
@@ -35,6 +36,13 @@ impl RealSchur {
     /// result is not finite, or `T` is not quasi-triangular (two adjacent non-zero
     /// sub-diagonal entries).
     pub fn new(a: &JointMatrix) -> Option<RealSchur> {
+        fastest!(RealSchur::new_kernel(a))
+    }
+
+    /// [`RealSchur::new`], compiled into each copy of [`crate::linalg::instruction_set`]'s
+    /// kernels.
+    #[inline(always)]
+    fn new_kernel(a: &JointMatrix) -> Option<RealSchur> {
         let n = a.dim();
         let mut t = [[0.0; MAX_JOINTS]; MAX_JOINTS];
         for (i, row) in t.iter_mut().enumerate().take(n) {
@@ -198,6 +206,7 @@ type Square = [[f64; MAX_JOINTS]; MAX_JOINTS];
 
 /// The Householder reflector `P = I - beta v v^T` with `P x = (alpha, 0, ..)`, `v[0] = 1`;
 /// `None` when `x` is already of that form.
+#[inline(always)]
 fn reflector<const K: usize>(x: [f64; K]) -> Option<([f64; K], f64)> {
     let tail: f64 = x[1..].iter().map(|v| v * v).sum();
     if tail == 0.0 {
@@ -217,6 +226,7 @@ fn reflector<const K: usize>(x: [f64; K]) -> Option<([f64; K], f64)> {
 
 /// `A <- P A` on rows `r..r + K`, columns `cols`, and `A <- A P` on columns `r..r + K`, rows
 /// `rows`, with `Q <- Q P` (all rows): a similarity by the reflector `(v, beta)`.
+#[inline(always)]
 fn reflect<const K: usize>(
     t: &mut Square,
     q: &mut Square,
@@ -248,6 +258,7 @@ fn reflect<const K: usize>(
 
 /// Reduces `t` to upper Hessenberg form by Householder similarities, accumulated into `q`
 /// (Golub and Van Loan, Algorithm 7.4.2).
+#[inline(always)]
 fn hessenberg(t: &mut Square, q: &mut Square, n: usize) {
     for k in 0..n.saturating_sub(2) {
         let len = n - k - 1;
@@ -291,6 +302,7 @@ fn hessenberg(t: &mut Square, q: &mut Square, n: usize) {
 /// deflation (Golub and Van Loan, Algorithms 7.5.1 and 7.5.2), accumulating into `q`. `2 x 2`
 /// blocks are left as they converge (with real or complex eigenvalues). `None` after 60
 /// steps without a deflation.
+#[inline(always)]
 fn francis_qr(t: &mut Square, q: &mut Square, n: usize) -> Option<()> {
     let mut hi = n;
     let mut steps = 0;

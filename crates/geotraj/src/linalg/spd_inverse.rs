@@ -10,6 +10,7 @@
 //! a Cholesky factor and its inverse (1.1k fewer per 7 x 7).
 
 use super::cholesky::NotPositiveDefinite;
+use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::axpy_lanes;
 
@@ -38,6 +39,12 @@ pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
 /// [`spd_inverse`] in place: `m` becomes `m^{-1}` and the result is its
 /// [`SpdInverse::reciprocal_condition`]. On failure `m` holds a partial elimination.
 pub fn spd_inverse_in_place(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
+    fastest!(spd_inverse_in_place_kernel(m))
+}
+
+/// [`spd_inverse_in_place`], compiled into each copy of [`crate::linalg::instruction_set`]'s kernels.
+#[inline(always)]
+fn spd_inverse_in_place_kernel(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
     let n = m.dim();
     let mut diagonal = [0.0; crate::linalg::MAX_JOINTS];
     for (k, d) in diagonal.iter_mut().enumerate().take(n) {

@@ -286,10 +286,15 @@ fn without_pose<R>(
     let mut g = JointMatrix::zeros(robot.dof());
     metric.add_joint_terms(&mut g);
     let extra = metric.kinetic_weight().map(|w| {
-        SpatialChain::with(robot, q, |chain| {
-            g.accumulate(w, &composite_rigid_body(chain));
-            kinetic(w, chain)
-        })
+        SpatialChain::with(
+            robot,
+            q,
+            #[inline(always)]
+            |chain| {
+                g.accumulate(w, &composite_rigid_body(chain));
+                kinetic(w, chain)
+            },
+        )
     });
     (g, extra)
 }
