@@ -393,7 +393,7 @@ fn to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, f: &Force) -> Force {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::dynamics::{recursive_newton_euler, SpatialChain};
     use crate::robot::{Inertial, Joint, JointKind, JointLimits, Link, RobotSpec};
@@ -401,7 +401,7 @@ mod tests {
 
     /// Revolute and prismatic joints about and along `z` and along other axes, on rotated
     /// origins, with a rotated base: every branch of the link-frame recursion.
-    fn mixed_chain() -> Robot {
+    pub(crate) fn mixed_chain() -> Robot {
         chain_of(&[
             (JointKind::Revolute, Vector3::z()),
             (JointKind::Prismatic, Vector3::new(0.3, -0.5, 0.8)),
@@ -423,7 +423,7 @@ mod tests {
     }
 
     /// A chain of the given joints on rotated origins, with a rotated base.
-    fn chain_of(axes: &[(JointKind, Vector3<f64>)]) -> Robot {
+    pub(crate) fn chain_of(axes: &[(JointKind, Vector3<f64>)]) -> Robot {
         let joints = axes
             .iter()
             .enumerate()

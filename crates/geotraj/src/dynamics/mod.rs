@@ -21,7 +21,7 @@
 mod chain;
 mod inverse_dynamics;
 mod inverse_dynamics_derivative;
-mod link_frames;
+pub(crate) mod link_frames;
 mod mass_matrix;
 mod spatial;
 mod spatial_inertia;
