@@ -127,7 +127,8 @@ pub fn recursive_newton_euler(
     fastest!(recursive_newton_euler_kernel(chain, qd, qdd, gravity))
 }
 
-/// [`recursive_newton_euler`], compiled into each copy of [`crate::linalg::instruction_set`]'s kernels.
+/// [`recursive_newton_euler`], compiled into each copy of
+/// [`crate::linalg::instruction_set`]'s kernels.
 #[inline(always)]
 fn recursive_newton_euler_kernel(
     chain: &SpatialChain,

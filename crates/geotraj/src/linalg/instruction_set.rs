@@ -46,8 +46,9 @@ pub(crate) use fastest;
 /// Runs `kernel`, compiled with AVX when the processor has it. Call it through
 /// [`fastest!`], which marks the closure `#[inline(always)]`.
 ///
-/// Only what is inlined into `kernel` is compiled with AVX: the wrapped kernels keep their
-/// inner functions `#[inline]` or `#[inline(always)]`.
+/// Only what is inlined into `kernel` is compiled with AVX. A function it calls out of line
+/// runs as compiled for itself (the baseline, or its own `fastest!`), so the wrapped kernels
+/// mark their inner functions `#[inline(always)]` where it counts.
 #[inline(always)]
 pub(crate) fn run_fastest<R>(kernel: impl FnOnce() -> R) -> R {
     #[cfg(test)]

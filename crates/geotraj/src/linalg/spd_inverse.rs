@@ -42,7 +42,8 @@ pub fn spd_inverse_in_place(m: &mut JointMatrix) -> Result<f64, NotPositiveDefin
     fastest!(spd_inverse_in_place_kernel(m))
 }
 
-/// [`spd_inverse_in_place`], compiled into each copy of [`crate::linalg::instruction_set`]'s kernels.
+/// [`spd_inverse_in_place`], compiled into each copy of
+/// [`crate::linalg::instruction_set`]'s kernels.
 #[inline(always)]
 fn spd_inverse_in_place_kernel(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
     let n = m.dim();
