@@ -14,9 +14,9 @@
 //!
 //! Counted instructions fall more than time does: most of the register copies dropped are
 //! free at register renaming. In alternating runs the solve was about 10% faster, and `M` no
-//! faster in the machine's quick phases. Only what is inlined into a wrapped kernel gains: the
-//! pose metric's right-hand side, whose frames and Jacobian are separate functions, counted
-//! 1.5% more instructions wrapped, and is not.
+//! faster in the machine's quick phases. The pose metric's right-hand side is not wrapped:
+//! with its frames, Jacobian and Cholesky factor inlined into an AVX copy, the paper's solve
+//! counted 6.5% fewer instructions (4.83M -> 4.51M) but ran 3-4% slower in alternating runs.
 //!
 //! **The results are the same to the bit.** Neither copy fuses a multiply and an add (Rust
 //! does not contract floating-point expressions, and the crate calls no `mul_add`), and the
@@ -111,7 +111,9 @@ mod tests {
     use crate::geodesic::{solve_geodesic, BoundaryValueOptions, ChebyshevGrid, Geodesic};
     use crate::linalg::spd_inverse::spd_inverse_in_place;
     use crate::linalg::{JointMatrix, JointVector, RealSchur};
-    use crate::metric::{geodesic_residual, geodesic_residual_pair, Metric, MetricTerm};
+    use crate::metric::{
+        geodesic_acceleration, geodesic_residual, geodesic_residual_pair, Metric, MetricTerm,
+    };
     use crate::robot::urdf::shared_panda;
     use crate::robot::JointKind;
     use crate::Robot;
@@ -199,6 +201,12 @@ mod tests {
                     bits(&gravity_torques(&robot, &q, g).unwrap())
                 });
                 for (name, metric) in [("kinetic", &kinetic), ("pose + kinetic", &mixed)] {
+                    both(&format!("{name} geodesic acceleration, {at}"), &|| {
+                        match geodesic_acceleration(&robot, metric, &q, &qd, 1e-12) {
+                            Ok(a) => bits(&a),
+                            Err(_) => vec![],
+                        }
+                    });
                     both(&format!("{name} residual, {at}"), &|| {
                         bits(&geodesic_residual(&robot, metric, &q, &qd, &qdd))
                     });
@@ -291,10 +299,15 @@ mod tests {
                 })
                 .collect()
         };
-        for (robot, q0, q1) in &moves {
-            let solve = || solve_geodesic(robot, &Metric::kinetic(), q0, q1, &options).unwrap();
+        // (The pose metric's shooting runs no wrapped kernel: see the module docs.)
+        let runs = [
+            (&moves[0], Metric::kinetic()),
+            (&moves[1], Metric::kinetic()),
+        ];
+        for ((robot, q0, q1), metric) in runs {
+            let solve = || solve_geodesic(robot, &metric, q0, q1, &options).unwrap();
             let n = robot.dof();
-            both(&format!("kinetic solve, {n} joints"), &|| {
+            both(&format!("solve, {n} joints"), &|| {
                 let g = solve();
                 let mut out = path(&g);
                 out.push(g.report.evaluations as u64);
