@@ -13,8 +13,8 @@
 //! 0.676M.
 //!
 //! Counted instructions fall more than time does: most of the register copies dropped are
-//! free at register renaming. In alternating runs the solve was about 10% faster, and `M` no
-//! faster in the machine's quick phases. The pose metric's right-hand side is not wrapped:
+//! free at register renaming. In two sets of alternating runs (8 and 10 pairs) the solve was
+//! 10% and 7.5% faster on average and `C qd` 8%, while `M` moved less than the noise. The pose metric's right-hand side is not wrapped:
 //! with its frames, Jacobian and Cholesky factor inlined into an AVX copy, the paper's solve
 //! counted 6.5% fewer instructions (4.83M -> 4.51M) but ran 3-4% slower in alternating runs.
 //!
