@@ -21,7 +21,12 @@
 //! **The results are the same to the bit.** Neither copy fuses a multiply and an add (Rust
 //! does not contract floating-point expressions, and the crate calls no `mul_add`), and the
 //! compiler does not reorder floating-point sums, so both copies round every operation the
-//! same way. A test runs each wrapped kernel both ways and compares the bits.
+//! same way. A test runs each wrapped kernel both ways and compares the bits. Under
+//! `qemu-x86_64 -cpu Haswell,-fma`, a Panda `M`, `C qd` and kinetic solve give the same bits
+//! with AVX as with `-avx` (the baseline copy). Across machines the last bits can still differ
+//! through glibc's libm, which runs FMA code for `cos`, `sin` and the like where the processor
+//! has FMA (the Chebyshev nodes are cosines): the same example gives other bits under
+//! `-cpu Haswell` than under `-cpu Haswell,-fma`, whether or not AVX is there.
 //!
 //! The choice is made by `std::arch::is_x86_feature_detected!`, which caches the CPUID
 //! answer: a load and a branch per call. On other targets [`fastest!`] just calls the kernel.
