@@ -5,18 +5,18 @@
 //! x86-64 processor, including the AVX-less Atom, Celeron and Pentium parts of many controller
 //! PCs (Intel's small cores gained AVX only around 2021). [`fastest!`] runs a kernel in a copy
 //! of itself compiled with AVX enabled as well, when the processor has it (Intel's Core and
-//! Xeon lines since Sandy Bridge, AMD since Bulldozer). The
-//! copy uses the three-operand VEX forms of the same scalar and 128-bit instructions, which
-//! drops most register copies, and 256-bit vectors where the compiler finds independent lanes
-//! (the Chebyshev grid's matrix products). Measured on the Panda (callgrind): `M` 4.47k ->
-//! 3.86k instructions, `C qd` 3.30k -> 2.80k, the kinetic boundary-value solve 0.834M ->
-//! 0.676M.
+//! Xeon lines since Sandy Bridge, AMD since Bulldozer). The copy uses the three-operand VEX
+//! forms of the same scalar and 128-bit instructions, which drops most register copies, and
+//! 256-bit vectors where the compiler finds independent lanes (the Chebyshev grid's matrix
+//! products). Measured on the Panda (callgrind): `M` 4.47k -> 3.86k instructions, `C qd`
+//! 3.30k -> 2.80k, the kinetic boundary-value solve 0.834M -> 0.676M.
 //!
 //! Counted instructions fall more than time does: most of the register copies dropped are
 //! free at register renaming. In two sets of alternating runs (8 and 10 pairs) the solve was
-//! 10% and 7.5% faster on average and `C qd` 8%, while `M` moved less than the noise. The pose metric's right-hand side is not wrapped:
-//! with its frames, Jacobian and Cholesky factor inlined into an AVX copy, the paper's solve
-//! counted 6.5% fewer instructions (4.83M -> 4.51M) but ran 3-4% slower in alternating runs.
+//! 10% and 7.5% faster on average and `C qd` 8%, while `M` moved less than the noise. The pose
+//! metric's right-hand side is not wrapped: with its frames, Jacobian and Cholesky factor
+//! inlined into an AVX copy, the paper's solve counted 6.5% fewer instructions (4.83M ->
+//! 4.51M) but ran 3-4% slower in alternating runs.
 //!
 //! **The results are the same to the bit.** Neither copy fuses a multiply and an add (Rust
 //! does not contract floating-point expressions, and the crate calls no `mul_add`), and the
