@@ -6,22 +6,84 @@ use super::{Joint, JointKind};
 use crate::linalg::lanes::{Lanes, Vec3};
 use crate::linalg::sin_cos::sin_cos;
 use nalgebra::{IsometryMatrix3, Matrix3, Rotation3, Translation3, UnitVector3, Vector3};
+use std::ops::Neg;
 
 /// The rotation of a [`Placement`], by its exact sparsity. Robot descriptions mostly place
 /// joints without rotation or with a rotation about one coordinate axis (a URDF `rpy` with one
 /// non-zero angle, a DH row's `RotX(alpha)`), for which `R_parent * R` needs 0 or 12
 /// multiplications instead of 27. Only entries that are exactly 0 or 1 are skipped, so the
-/// product equals the dense one (up to the sign of zeros).
+/// product equals the dense one (up to the sign of zeros), with one exception: a rotation
+/// within [`QUARTER_TURN_TOLERANCE`] of a quarter turn about a coordinate axis is taken as
+/// that turn, which needs no multiplication at all. Such a rotation is almost always the
+/// turn itself, written as the angle `pi/2` rounded to `f64` (`1.5707963267948966`, whose
+/// cosine is 6.1e-17; six of the Panda's seven joint origins); the model moves by at most
+/// 9e-16 rad.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum PlacementRotation {
     /// The identity.
     Identity,
+    /// A quarter turn about a coordinate axis: a signed permutation of the other two axes.
+    QuarterTurn(QuarterTurn),
     /// A rotation that leaves coordinate axis `k` fixed: column and row `k` are `e_k`, and the
     /// other two axes `(k + 1, k + 2) mod 3` mix by the 2 x 2 block
     /// `[[r11, r12], [r21, r22]]` (row major).
     Planar { k: usize, block: [f64; 4] },
     /// Any other rotation.
     General(Matrix3<f64>),
+}
+
+/// How far (in each entry) a rotation about a coordinate axis may be from an exact quarter turn
+/// and still be taken as one: 4 ulps of 1. The cosine of the rounded angle `pi/2` is 6.1e-17.
+const QUARTER_TURN_TOLERANCE: f64 = 4.0 * f64::EPSILON;
+
+/// A quarter turn about a coordinate axis: `Plus*` by +90 degrees, `Minus*` by -90.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum QuarterTurn {
+    PlusX,
+    MinusX,
+    PlusY,
+    MinusY,
+    PlusZ,
+    MinusZ,
+}
+
+impl QuarterTurn {
+    /// The turn about coordinate axis `k`, +90 degrees when `positive`.
+    fn new(k: usize, positive: bool) -> QuarterTurn {
+        use QuarterTurn::*;
+        [[MinusX, PlusX], [MinusY, PlusY], [MinusZ, PlusZ]][k][positive as usize]
+    }
+
+    /// The turn back.
+    #[inline(always)]
+    fn inverse(self) -> QuarterTurn {
+        use QuarterTurn::*;
+        match self {
+            PlusX => MinusX,
+            MinusX => PlusX,
+            PlusY => MinusY,
+            MinusY => PlusY,
+            PlusZ => MinusZ,
+            MinusZ => PlusZ,
+        }
+    }
+
+    /// `R u` on the components `u = [u_0, u_1, u_2]` (numbers, lanes or the columns of a
+    /// matrix): for the turn about axis `k`, with `(a, b) = (k + 1, k + 2) mod 3`,
+    /// `R e_a = +-e_b` and `R e_b = -+e_a`, so that `(R u)_a = -+u_b` and `(R u)_b = +-u_a`.
+    #[inline(always)]
+    fn apply<T: Copy + Neg<Output = T>>(self, u: [T; 3]) -> [T; 3] {
+        use QuarterTurn::*;
+        let [x, y, z] = u;
+        match self {
+            PlusX => [x, -z, y],
+            MinusX => [x, z, -y],
+            PlusY => [z, y, -x],
+            MinusY => [-z, y, x],
+            PlusZ => [-y, x, z],
+            MinusZ => [y, -x, z],
+        }
+    }
 }
 
 /// The translation of a [`Placement`], by its exact sparsity: joint origins mostly lie on one
@@ -59,9 +121,21 @@ impl Placement {
             })
         }) {
             let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-            PlacementRotation::Planar {
-                k,
-                block: [r[(a, a)], r[(a, b)], r[(b, a)], r[(b, b)]],
+            let block = [r[(a, a)], r[(a, b)], r[(b, a)], r[(b, b)]];
+            // A quarter turn written as the rounded angle (a URDF `rpy` of
+            // 1.5707963267948966, a DH `alpha` of pi/2) has cosines of about 6e-17 where the
+            // exact turn has 0: within QUARTER_TURN_TOLERANCE it is taken as the exact one.
+            let near = |x: f64, y: f64| (x - y).abs() <= QUARTER_TURN_TOLERANCE;
+            if near(block[0], 0.0) && near(block[3], 0.0) {
+                if near(block[1], -1.0) && near(block[2], 1.0) {
+                    PlacementRotation::QuarterTurn(QuarterTurn::new(k, true))
+                } else if near(block[1], 1.0) && near(block[2], -1.0) {
+                    PlacementRotation::QuarterTurn(QuarterTurn::new(k, false))
+                } else {
+                    PlacementRotation::Planar { k, block }
+                }
+            } else {
+                PlacementRotation::Planar { k, block }
             }
         } else {
             PlacementRotation::General(*r)
@@ -122,6 +196,10 @@ impl Placement {
         // `(R^T u)_b = b1 u_a + b3 u_b`.
         match self.rotation {
             PlacementRotation::Identity => u,
+            PlacementRotation::QuarterTurn(turn) => u.map(|u| {
+                let [x, y, z] = turn.inverse().apply([u.x, u.y, u.z]);
+                Vec3::new(x, y, z)
+            }),
             PlacementRotation::Planar { k: 0, block: b } => {
                 u.map(|u| Vec3::new(u.x, u.y * b[0] + u.z * b[2], u.y * b[1] + u.z * b[3]))
             }
@@ -142,6 +220,10 @@ impl Placement {
         // `(R u)_a = b0 u_a + b1 u_b` and `(R u)_b = b2 u_a + b3 u_b`.
         match self.rotation {
             PlacementRotation::Identity => u,
+            PlacementRotation::QuarterTurn(turn) => u.map(|u| {
+                let [x, y, z] = turn.apply([u.x, u.y, u.z]);
+                Vec3::new(x, y, z)
+            }),
             PlacementRotation::Planar { k: 0, block: b } => {
                 u.map(|u| Vec3::new(u.x, u.y * b[0] + u.z * b[1], u.y * b[2] + u.z * b[3]))
             }
@@ -171,6 +253,11 @@ impl Placement {
         };
         let columns = match self.rotation {
             PlacementRotation::Identity => [x.into_owned(), y.into_owned(), z.into_owned()],
+            // Column j of `P R` is `sum_i R_ij p_i`: `R^T` applied to the columns `p_i`.
+            PlacementRotation::QuarterTurn(turn) => {
+                turn.inverse()
+                    .apply([x.into_owned(), y.into_owned(), z.into_owned()])
+            }
             // Fixing x: the y and z columns mix; fixing y: z and x; fixing z: x and y.
             PlacementRotation::Planar { k: 0, block: b } => {
                 [x.into_owned(), y * b[0] + z * b[2], y * b[1] + z * b[3]]
@@ -311,7 +398,7 @@ mod tests {
             Rotation3::from_axis_angle(&Vector3::z_axis(), -2.9),
             Rotation3::from_euler_angles(0.2, 0.3, -0.5),
         ];
-        let kinds = ["Identity", "Planar", "Planar", "Planar", "General"];
+        let kinds = ["Identity", "QuarterTurn", "Planar", "Planar", "General"];
         for (r, kind) in rotations.iter().zip(kinds) {
             let origin = IsometryMatrix3::from_parts(t, *r);
             let placement = Placement::new(&origin);
@@ -333,6 +420,59 @@ mod tests {
             let [forth] = placement.rotate([Vec3::<f64>::splat(&u)]);
             assert!((forth.lane(0) - r.matrix() * u).norm() < 1e-15, "{kind}");
         }
+    }
+
+    /// Quarter turns about each axis, both ways, as the rounded angle `pi/2` gives them: taken
+    /// as exact turns, whose products match the dense ones to rounding; an angle 1e-9 away
+    /// from a quarter turn is not one.
+    #[test]
+    fn quarter_turns_are_exact_signed_permutations() {
+        use std::f64::consts::FRAC_PI_2;
+        let parent = IsometryMatrix3::from_parts(
+            Translation3::new(-0.4, 0.9, 1.3),
+            Rotation3::from_euler_angles(-0.7, 0.5, 1.9),
+        );
+        let axes = [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis()];
+        let u = Vector3::new(0.3, -0.8, 1.7);
+        let mut turns = Vec::new();
+        for axis in axes {
+            for angle in [FRAC_PI_2, -FRAC_PI_2] {
+                let r = Rotation3::from_axis_angle(&axis, angle);
+                // The rounded angle leaves cosines of about 6e-17 where the exact turn has 0.
+                assert!(r.matrix().iter().any(|x| x.abs() > 0.0 && x.abs() < 1e-16));
+                let origin = IsometryMatrix3::from_parts(Translation3::new(0.1, 0.0, 0.0), r);
+                let placement = Placement::new(&origin);
+                let PlacementRotation::QuarterTurn(turn) = placement.rotation else {
+                    panic!("{axis:?} {angle}: {:?}", placement.rotation);
+                };
+                turns.push(turn);
+                let (got, expected) = (placement.after(&parent), parent * origin);
+                let error = (got.rotation.matrix() - expected.rotation.matrix())
+                    .abs()
+                    .max();
+                assert!(error < 1e-15, "{turn:?}: {error:e}");
+                let [forth] = placement.rotate([Vec3::<f64>::splat(&u)]);
+                assert!((forth.lane(0) - r.matrix() * u).norm() < 1e-15, "{turn:?}");
+                let [back] = placement.rotate_inverse([Vec3::<f64>::splat(&u)]);
+                assert!(
+                    (back.lane(0) - r.matrix().tr_mul(&u)).norm() < 1e-15,
+                    "{turn:?}"
+                );
+                // Exact: the turn moves the entries of u without rounding them.
+                for x in forth.lane(0).iter().chain(back.lane(0).iter()) {
+                    assert!(u.iter().any(|y| x.abs() == y.abs()), "{turn:?}: {x}");
+                }
+            }
+        }
+        turns.dedup();
+        assert_eq!(turns.len(), 6, "{turns:?}");
+        let near = Rotation3::from_axis_angle(&Vector3::x_axis(), FRAC_PI_2 + 1e-9);
+        let placement =
+            Placement::new(&IsometryMatrix3::from_parts(Translation3::identity(), near));
+        assert!(matches!(
+            placement.rotation,
+            PlacementRotation::Planar { k: 0, .. }
+        ));
     }
 
     #[test]
