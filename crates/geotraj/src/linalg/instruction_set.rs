@@ -28,6 +28,12 @@
 //! has FMA (the Chebyshev nodes are cosines): the same example gives other bits under
 //! `-cpu Haswell` than under `-cpu Haswell,-fma`, whether or not AVX is there.
 //!
+//! A third copy for AVX-512VL, whose 32 vector registers would hold more of the paired
+//! Newton-Euler recursion's values than the 16 of AVX (38% of the pair kernel's instructions
+//! address the stack), ran slower on this Skylake-SP machine in alternating runs (eighth
+//! session, the best of 20 and 30 short runs: `M` 801 and 808 against 680 and 758 ns, `C qd`
+//! 565 and 570 against 496 and 553 ns; the solve 149 against 155 us), so there is none.
+//!
 //! The choice is made by `std::arch::is_x86_feature_detected!`, which caches the CPUID
 //! answer: a load and a branch per call. On other targets [`fastest!`] just calls the kernel.
 
