@@ -33,7 +33,9 @@ enum PlacementRotation {
 }
 
 /// How far (in each entry) a rotation about a coordinate axis may be from an exact quarter turn
-/// and still be taken as one: 4 ulps of 1. The cosine of the rounded angle `pi/2` is 6.1e-17.
+/// and still be taken as one: four machine epsilons (8.9e-16). The cosine of the rounded
+/// angle `pi/2` is 6.1e-17. The same relative tolerance makes a translation entry zero (a
+/// DH row's `d cos(alpha)` for `alpha = pi/2` leaves about `1e-17 d`).
 const QUARTER_TURN_TOLERANCE: f64 = 4.0 * f64::EPSILON;
 
 /// A quarter turn about a coordinate axis: `Plus*` by +90 degrees, `Minus*` by -90.
@@ -88,8 +90,9 @@ impl QuarterTurn {
 
 /// The translation of a [`Placement`], by its exact sparsity: joint origins mostly lie on one
 /// coordinate axis of the parent (a DH row's `a` or `d`), or at its origin, so that a cross
-/// product with it needs 2 multiplications or none instead of 6. Only entries that are exactly
-/// 0 are skipped.
+/// product with it needs 2 multiplications or none instead of 6. Only entries that are 0 are
+/// skipped, or within [`QUARTER_TURN_TOLERANCE`] of 0 relative to the largest entry (rounding
+/// residue; the placement holds them as 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum PlacementTranslation {
     /// `t = 0`.
@@ -140,7 +143,15 @@ impl Placement {
         } else {
             PlacementRotation::General(*r)
         };
-        let t = t.translation.vector;
+        // Entries below the tolerance relative to the largest are rounding residue, as in a
+        // DH row's `d cos(alpha)` at a quarter turn: zero.
+        let mut t = t.translation.vector;
+        let largest = t.amax();
+        t.apply(|x| {
+            if x.abs() <= QUARTER_TURN_TOLERANCE * largest {
+                *x = 0.0;
+            }
+        });
         let nonzero: Vec<usize> = (0..3).filter(|&k| t[k] != 0.0).collect();
         let sparsity = match nonzero[..] {
             [] => PlacementTranslation::Zero,
@@ -464,8 +475,26 @@ mod tests {
                 }
             }
         }
-        turns.dedup();
+        for (k, turn) in turns.iter().enumerate() {
+            assert!(!turns[k + 1..].contains(turn), "{turns:?}");
+        }
         assert_eq!(turns.len(), 6, "{turns:?}");
+        // A DH row `RotX(alpha) TransX(a) RotZ(0) TransZ(d)` at `alpha = pi/2` leaves
+        // `d cos(alpha)` (2e-17 m) in the translation: taken as the axis it is.
+        let dh = Rotation3::from_axis_angle(&Vector3::x_axis(), FRAC_PI_2);
+        let d = 0.316;
+        let t = dh * Vector3::new(0.0, 0.0, d);
+        assert!(t.z.abs() > 0.0 && t.z.abs() < 1e-16, "{t:?}");
+        let placement = Placement::new(&IsometryMatrix3::from_parts(Translation3::from(t), dh));
+        assert_eq!(
+            placement.sparsity,
+            PlacementTranslation::Axis { k: 1, d: -d },
+            "{t:?}"
+        );
+        // Two entries of comparable size stay.
+        let t = Translation3::new(1e-3, 0.0, -0.3);
+        let placement = Placement::new(&IsometryMatrix3::from_parts(t, dh));
+        assert_eq!(placement.sparsity, PlacementTranslation::General);
         let near = Rotation3::from_axis_angle(&Vector3::x_axis(), FRAC_PI_2 + 1e-9);
         let placement =
             Placement::new(&IsometryMatrix3::from_parts(Translation3::identity(), near));
