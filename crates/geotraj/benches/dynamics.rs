@@ -1,9 +1,10 @@
-//! `cargo bench --bench dynamics`: M(q), C(q, qd) qd and the kinetic-energy boundary-value
+//! `cargo bench --bench dynamics`: M(q) (returned, and written into a buffer), C(q, qd) qd and the kinetic-energy boundary-value
 //! solve (collocation, the default, and shooting) on the Panda of `shared/robots/panda.urdf`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use geotraj::dynamics::{coriolis_vector, mass_matrix};
+use geotraj::dynamics::{coriolis_vector, mass_matrix, mass_matrix_to};
 use geotraj::geodesic::{solve_geodesic, BoundaryValueMethod, BoundaryValueOptions};
+use geotraj::linalg::JointMatrix;
 use geotraj::metric::{
     geodesic_acceleration, geodesic_residual, Metric, DEFAULT_SINGULAR_THRESHOLD,
 };
@@ -25,6 +26,11 @@ fn bench_dynamics(c: &mut Criterion) {
     let qd = [0.1, -0.2, 0.3, 0.1, -0.1, 0.2, 0.05];
     c.bench_function("panda mass matrix (CRBA)", |b| {
         b.iter(|| mass_matrix(&robot, black_box(&q)).unwrap())
+    });
+    // The same matrix written into a buffer kept across calls, as a control loop would.
+    let mut m = JointMatrix::zeros(robot.dof());
+    c.bench_function("panda mass matrix into a buffer (CRBA)", |b| {
+        b.iter(|| mass_matrix_to(&robot, black_box(&q), black_box(&mut m)).unwrap())
     });
     c.bench_function("panda C(q, qd) qd (RNEA)", |b| {
         b.iter(|| coriolis_vector(&robot, black_box(&q), &qd).unwrap())

@@ -4,8 +4,9 @@
 //! a cubic motion, and two textbook closed forms (planar 2R arm, cart with pendulum).
 
 use geotraj::dynamics::{
-    coriolis_vector, gravity_torques, inverse_dynamics, inverse_dynamics_derivative, mass_matrix,
-    mass_matrix_and_coriolis, require_inertials,
+    add_composite_rigid_body, coriolis_vector, gravity_torques, inverse_dynamics,
+    inverse_dynamics_derivative, mass_matrix, mass_matrix_and_coriolis, mass_matrix_to,
+    require_inertials, SpatialChain,
 };
 use geotraj::kinematics::chain_frames;
 use geotraj::linalg::Cholesky;
@@ -317,6 +318,61 @@ fn mass_matrix_is_symmetric_positive_definite() {
     }
 }
 
+/// `mass_matrix_to` writes exactly `mass_matrix`'s matrix, bit for bit and with the same zero
+/// storage outside the `n x n` block, whatever the buffer held: a larger or smaller matrix, a
+/// same-sized one of other values, or the previous configuration's `M`. The kinetic metric's
+/// `g += w M` gives the bits of `g.accumulate(w, &M)`.
+#[test]
+fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
+    let mut rng = StdRng::seed_from_u64(12);
+    let mut buffers = [
+        JointMatrix::from_fn(12, |i, j| 1e3 + (i * 12 + j) as f64),
+        JointMatrix::from_fn(3, |i, j| -7.0 - (i + j) as f64),
+        JointMatrix::from_fn(7, |i, j| 0.5 * (i as f64) - (j as f64)),
+        JointMatrix::zeros(7),
+    ];
+    for robot in random_chains() {
+        let n = robot.dof();
+        for _ in 0..20 {
+            let q = random_joint_vector(&mut rng, n, 2.5);
+            let expected = mass_matrix(&robot, &q).unwrap();
+            for buffer in buffers.iter_mut() {
+                mass_matrix_to(&robot, &q, buffer).unwrap();
+                assert!(*buffer == expected, "{:?} vs {expected:?}", buffer.row(0));
+            }
+            let w = rng.random_range(0.01..10.0);
+            let mut g =
+                JointMatrix::from_fn(n, |i, j| rng.random_range(-1.0..1.0) + (i * j) as f64);
+            let mut sum = g;
+            sum.accumulate(w, &expected);
+            add_composite_rigid_body(&SpatialChain::new(&robot, &q).unwrap(), w, &mut g);
+            assert!(g == sum, "{:?} vs {:?}", g.row(0), sum.row(0));
+        }
+    }
+    // On an error the buffer is left as it was.
+    let robot = random_chains().remove(0);
+    let before = buffers[0];
+    assert!(mass_matrix_to(&robot, &[0.0; 6], &mut buffers[0]).is_err());
+    assert!(buffers[0] == before);
+}
+
+/// The chain's axes and bodies are those of its joints, however many (`SpatialChain` keeps
+/// room for twelve and shows only what it wrote).
+#[test]
+fn a_spatial_chain_shows_one_axis_and_one_body_per_joint() {
+    let mut rng = StdRng::seed_from_u64(13);
+    for robot in random_chains() {
+        let q = random_joint_vector(&mut rng, robot.dof(), 2.5);
+        let chain = SpatialChain::new(&robot, &q).unwrap();
+        assert_eq!(chain.dof(), robot.dof());
+        assert_eq!(chain.axes().len(), robot.dof());
+        assert_eq!(chain.bodies().len(), robot.dof());
+        let from_frames = SpatialChain::from_frames(&robot, &chain_frames(&robot, &q));
+        assert_eq!(from_frames.axes(), chain.axes());
+        assert_eq!(from_frames.bodies(), chain.bodies());
+    }
+}
+
 /// Column `i` of `M(q)` is the inverse dynamics of the unit acceleration `e_i` at rest without
 /// gravity (Pinocchio's cross-check of `crba` against `rnea`).
 #[test]
@@ -581,6 +637,10 @@ fn every_function(robot: &Robot) -> Vec<(&'static str, Result<(), Error>)> {
     vec![
         ("mass_matrix", mass_matrix(robot, &z).map(|_| ())),
         (
+            "mass_matrix_to",
+            mass_matrix_to(robot, &z, &mut JointMatrix::zeros(n)),
+        ),
+        (
             "coriolis_vector",
             coriolis_vector(robot, &z, &z).map(|_| ()),
         ),
@@ -660,6 +720,10 @@ fn wrong_joint_counts_are_rejected_naming_the_input() {
         got,
     };
     assert_eq!(mass_matrix(&robot, &short).unwrap_err(), count("q", 6));
+    assert_eq!(
+        mass_matrix_to(&robot, &short, &mut JointMatrix::zeros(7)).unwrap_err(),
+        count("q", 6)
+    );
     assert_eq!(
         coriolis_vector(&robot, &ok, &short).unwrap_err(),
         count("qd", 6)

@@ -10,6 +10,7 @@ use crate::linalg::instruction_set::fastest;
 use crate::linalg::MAX_JOINTS;
 use crate::robot::Robot;
 use nalgebra::Vector3;
+use std::mem::MaybeUninit;
 
 /// Joint axes and link inertias of a robot at a configuration `q`, in the fixed frame with world
 /// axes and reference point `O` = the base link's origin (world coordinates relative to the
@@ -26,15 +27,30 @@ use nalgebra::Vector3;
 /// The motion subspace of joint `i` (a unit twist; Table 4.1) with world axis `z_i`
 /// through the point `o_i` is `S_i = [z_i; (o_i - O) x z_i]` (revolute) or `[0; z_i]`
 /// (prismatic).
-#[derive(Clone, Copy, Debug)]
+///
+/// The storage has room for [`MAX_JOINTS`] joints, of which the first `n` are written: the
+/// rest is left uninitialised rather than zeroed (zeroing 1.8 kB cost about 6% of `M`'s time),
+/// and [`SpatialChain::axes`] and [`SpatialChain::bodies`] give only the written entries.
+#[derive(Clone, Copy)]
 pub struct SpatialChain {
+    /// Number of joints; entries `0..n` of `axis` and `body` are initialised.
     n: usize,
     /// Reference point `O` of the Plücker coordinates: the base origin (world, m).
     pub reference: Vector3<f64>,
     /// Motion subspace `S_i` of joint `i`.
-    pub axis: [Motion; MAX_JOINTS],
+    axis: [MaybeUninit<Motion>; MAX_JOINTS],
     /// Link `i + 1` (the link joint `i` moves), whose spatial inertia about `O` is `I_i`.
-    pub body: [RigidBody; MAX_JOINTS],
+    body: [MaybeUninit<RigidBody>; MAX_JOINTS],
+}
+
+impl std::fmt::Debug for SpatialChain {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SpatialChain")
+            .field("reference", &self.reference)
+            .field("axes", &self.axes())
+            .field("bodies", &self.bodies())
+            .finish()
+    }
 }
 
 impl SpatialChain {
@@ -53,7 +69,7 @@ impl SpatialChain {
     /// same from [`crate::kinematics::chain_frames`], operation for operation).
     #[inline]
     pub(crate) fn at(robot: &Robot, q: &[f64]) -> SpatialChain {
-        let mut chain = SpatialChain::empty(robot.dof(), robot.base().translation.vector);
+        let mut chain = SpatialChain::empty(robot.base().translation.vector);
         chain.fill(robot, q);
         chain
     }
@@ -65,7 +81,7 @@ impl SpatialChain {
     #[inline(always)]
     pub(crate) fn with<R>(robot: &Robot, q: &[f64], f: impl FnOnce(&SpatialChain) -> R) -> R {
         fastest!({
-            let mut chain = SpatialChain::empty(robot.dof(), robot.base().translation.vector);
+            let mut chain = SpatialChain::empty(robot.base().translation.vector);
             chain.fill(robot, q);
             f(&chain)
         })
@@ -74,10 +90,14 @@ impl SpatialChain {
     /// Sets every joint of an [`SpatialChain::empty`] chain of `robot` to its value in `q`.
     #[inline(always)]
     fn fill(&mut self, robot: &Robot, q: &[f64]) {
+        let mut written = 0;
         SpatialChain::visit(robot, q, |i, s, body| {
-            self.axis[i] = s;
-            self.body[i] = body;
+            self.axis[i].write(s);
+            self.body[i].write(body);
+            written = i + 1;
         });
+        // Counted rather than assumed, so that `n` never covers an unwritten entry.
+        self.n = written;
     }
 
     /// Calls `f(i, S_i, I_i)` for every joint `i` of `robot` at `q`, base to tip, in the
@@ -117,43 +137,57 @@ impl SpatialChain {
     pub fn from_frames(robot: &Robot, frames: &ChainFrames) -> SpatialChain {
         let n = frames.dof();
         let reference = frames.base_origin();
-        let mut chain = SpatialChain {
-            n,
-            reference,
-            axis: [Motion::zero(); MAX_JOINTS],
-            body: [RigidBody::zero(); MAX_JOINTS],
-        };
+        let mut chain = SpatialChain::empty(reference);
         // Written field by field into the chain (a `&mut self` helper here makes the compiler
         // build the chain elsewhere and copy it out).
         let bodies = &robot.mass_distributions()[1..];
         for i in 0..n {
-            chain.axis[i] = motion_subspace(
+            chain.axis[i].write(motion_subspace(
                 frames.revolute[i],
                 &frames.joint_origin[i],
                 &frames.axis[i],
                 &reference,
-            );
-            chain.body[i] =
-                RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
+            ));
+            chain.body[i].write(RigidBody::of_mass_distribution(
+                &bodies[i],
+                &frames.link[i],
+                &reference,
+            ));
         }
+        chain.n = n;
         chain
     }
 
-    /// A chain of `n` joints about the reference point `reference`, every axis zero and every
-    /// body massless until [`SpatialChain::set`].
+    /// A chain of no joints about the reference point `reference`, its storage unwritten until
+    /// [`SpatialChain::fill`].
     #[inline(always)]
-    fn empty(n: usize, reference: Vector3<f64>) -> SpatialChain {
+    fn empty(reference: Vector3<f64>) -> SpatialChain {
         SpatialChain {
-            n,
+            n: 0,
             reference,
-            axis: [Motion::zero(); MAX_JOINTS],
-            body: [RigidBody::zero(); MAX_JOINTS],
+            axis: [MaybeUninit::uninit(); MAX_JOINTS],
+            body: [MaybeUninit::uninit(); MAX_JOINTS],
         }
     }
 
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.n
+    }
+
+    /// The motion subspaces `S_0 .. S_{n-1}` of the joints.
+    #[inline(always)]
+    pub fn axes(&self) -> &[Motion] {
+        // SAFETY: every constructor writes entries `0..n` before it sets `n`
+        // (`SpatialChain::fill`, `SpatialChain::from_frames`), and nothing writes them after.
+        unsafe { std::slice::from_raw_parts(self.axis.as_ptr().cast::<Motion>(), self.n) }
+    }
+
+    /// The moving links' rigid bodies, whose spatial inertias about `O` are `I_0 .. I_{n-1}`.
+    #[inline(always)]
+    pub fn bodies(&self) -> &[RigidBody] {
+        // SAFETY: as for `axes`.
+        unsafe { std::slice::from_raw_parts(self.body.as_ptr().cast::<RigidBody>(), self.n) }
     }
 }
 

@@ -143,10 +143,11 @@ fn recursive_newton_euler_kernel(
     );
     let mut pass = NewtonEuler::new(gravity);
     let mut f = [Force::zero(); MAX_JOINTS];
+    let (axes, bodies) = (chain.axes(), chain.bodies());
     for i in 0..n {
-        f[i] = pass.step(&chain.axis[i], &chain.body[i], qd[i], qdd[i]);
+        f[i] = pass.step(&axes[i], &bodies[i], qd[i], qdd[i]);
     }
-    transmitted_forces(&chain.axis[..n], &f[..n])
+    transmitted_forces(axes, &f[..n])
 }
 
 /// The forward pass of the recursive Newton-Euler algorithm (Table 5.1 in one fixed frame):

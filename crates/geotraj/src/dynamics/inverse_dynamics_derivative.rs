@@ -79,14 +79,14 @@ pub fn recursive_newton_euler_derivative(
     let mut fdot = [Force::zero(); MAX_JOINTS];
     let mut sdot = [Motion::zero(); MAX_JOINTS];
     for i in 0..n {
-        let s = chain.axis[i];
+        let s = chain.axes()[i];
         let s1 = v.cross_motion(&s);
         let s2 = a.cross_motion(&s) + v.cross_motion(&s1);
         sdot[i] = s1;
         j += s * qddd[i] + s1 * (2.0 * qdd[i]) + s2 * qd[i];
         a += s * qdd[i] + s1 * qd[i];
         v += s * qd[i];
-        let inertia = &chain.body[i];
+        let inertia = &chain.bodies()[i];
         let ag = a - g;
         let h = inertia.apply(&v);
         let i_ag = inertia.apply(&ag);
@@ -102,7 +102,7 @@ pub fn recursive_newton_euler_derivative(
     for i in (0..n).rev() {
         transmitted += f[i];
         transmitted_dot += fdot[i];
-        taudot[i] = sdot[i].dot(&transmitted) + chain.axis[i].dot(&transmitted_dot);
+        taudot[i] = sdot[i].dot(&transmitted) + chain.axes()[i].dot(&transmitted_dot);
     }
     taudot
 }

@@ -12,20 +12,43 @@ use crate::robot::Robot;
 ///
 /// Fails with [`Error::JointCount`] when `q` has the wrong length and
 /// [`Error::MissingInertial`] when a moving link has no mass properties.
+/// [`mass_matrix_to`] writes the same matrix into a buffer the caller keeps.
+pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
+    check_configuration(robot, q)?;
+    let mut m = JointMatrix::zeros(robot.dof());
+    mass_matrix_to_kernel(robot, q, &mut m);
+    Ok(m)
+}
+
+/// [`mass_matrix`] written into `m`, for loops that evaluate `M(q)` often: it saves zeroing a
+/// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints) and copying it
+/// out, about 10% of the Panda's `M`. `m` takes `robot.dof()` rows whatever its size before;
+/// on an error it is left as it was.
+pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(), Error> {
+    check_configuration(robot, q)?;
+    if m.dim() != robot.dof() {
+        // Entries outside the `n x n` block stay zero (`JointMatrix`'s `PartialEq` sees them).
+        *m = JointMatrix::zeros(robot.dof());
+    }
+    mass_matrix_to_kernel(robot, q, m);
+    Ok(())
+}
+
+/// CRBA into `m` (already `robot.dof()` square) for a checked `robot` and `q`.
 // The closure, unlike the function item's call shim, can be marked `#[inline(always)]`, which
 // compiles CRBA into the chain's AVX copy (`crate::linalg::instruction_set`).
 #[allow(clippy::redundant_closure)]
-pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
-    check_configuration(robot, q)?;
-    Ok(SpatialChain::with(
+#[inline(always)]
+fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
+    SpatialChain::with(
         robot,
         q,
         #[inline(always)]
-        |chain| composite_rigid_body(chain),
-    ))
+        |chain| composite_rigid_body_to(chain, m),
+    )
 }
 
-/// The composite-rigid-body algorithm on a chain in one fixed frame.
+/// The composite-rigid-body algorithm on a chain in one fixed frame: `M(q)` of the chain.
 ///
 /// The composite inertia of the links that joint `i` moves, `I^c_i = sum_{k >= i} I_k`
 /// (Table 6.2 accumulates `I^c_{lambda(i)} += ^{lambda(i)}X_i^* I^c_i ^iX_{lambda(i)}`; here
@@ -42,17 +65,49 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 /// (earlier link-frame variants: 5.2k-5.8k).
 #[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
-    let n = chain.dof();
-    let mut m = JointMatrix::zeros(n);
+    let mut m = JointMatrix::zeros(chain.dof());
+    composite_rigid_body_to(chain, &mut m);
+    m
+}
+
+/// [`composite_rigid_body`] written into `m`, whose `n x n` entries it sets (all of them).
+///
+/// # Panics
+/// If `m` is smaller than the chain.
+#[inline(always)]
+pub fn composite_rigid_body_to(chain: &SpatialChain, m: &mut JointMatrix) {
+    composite_rigid_body_entries(chain, |j, i, mji| {
+        m.set(j, i, mji);
+        m.set(i, j, mji);
+    });
+}
+
+/// `g += w M(q)`, with [`composite_rigid_body`]'s `M(q)` added entry by entry as it is
+/// computed: the metric's kinetic term (`w` its weight) without a matrix in between. Each
+/// entry is rounded as in `g.accumulate(w, &composite_rigid_body(chain))`.
+///
+/// # Panics
+/// If `g` is smaller than the chain.
+#[inline(always)]
+pub fn add_composite_rigid_body(chain: &SpatialChain, w: f64, g: &mut JointMatrix) {
+    composite_rigid_body_entries(chain, |j, i, mji| {
+        g.add_to(j, i, w * mji);
+        if i != j {
+            g.add_to(i, j, w * mji);
+        }
+    });
+}
+
+/// CRBA's recursion: calls `entry(j, i, M_ji)` for every `j <= i`, `i` from the tip down.
+#[inline(always)]
+fn composite_rigid_body_entries(chain: &SpatialChain, mut entry: impl FnMut(usize, usize, f64)) {
+    let (axes, bodies) = (chain.axes(), chain.bodies());
     let mut composite = SpatialInertia::zero();
-    for i in (0..n).rev() {
-        composite += chain.body[i].spatial_inertia();
-        let f = composite.apply(&chain.axis[i]);
+    for i in (0..axes.len()).rev() {
+        composite += bodies[i].spatial_inertia();
+        let f = composite.apply(&axes[i]);
         for j in 0..i + 1 {
-            let mji = chain.axis[j].dot(&f);
-            m.set(j, i, mji);
-            m.set(i, j, mji);
+            entry(j, i, axes[j].dot(&f));
         }
     }
-    m
 }

@@ -35,6 +35,9 @@ pub use inverse_dynamics_derivative::{
     inverse_dynamics_derivative, recursive_newton_euler_derivative,
 };
 pub(crate) use link_frames::{newton_euler_in_link_frames, newton_euler_in_link_frames_pair};
-pub use mass_matrix::{composite_rigid_body, mass_matrix};
+pub use mass_matrix::{
+    add_composite_rigid_body, composite_rigid_body, composite_rigid_body_to, mass_matrix,
+    mass_matrix_to,
+};
 pub use spatial::{Force, Motion};
 pub use spatial_inertia::{RigidBody, SpatialInertia};

@@ -118,6 +118,7 @@ mod tests {
     use crate::dynamics::link_frames::tests::{chain_of, mixed_chain};
     use crate::dynamics::{
         coriolis_vector, gravity_torques, inverse_dynamics, mass_matrix, mass_matrix_and_coriolis,
+        mass_matrix_to,
     };
     use crate::geodesic::{solve_geodesic, BoundaryValueOptions, ChebyshevGrid, Geodesic};
     use crate::linalg::spd_inverse::spd_inverse_in_place;
@@ -197,6 +198,11 @@ mod tests {
                 let at = format!("{n} joints, trial {trial}");
                 both(&format!("M, {at}"), &|| {
                     matrix_bits(&mass_matrix(&robot, &q).unwrap())
+                });
+                both(&format!("M into a buffer, {at}"), &|| {
+                    let mut m = JointMatrix::zeros(n);
+                    mass_matrix_to(&robot, &q, &mut m).unwrap();
+                    matrix_bits(&m)
                 });
                 both(&format!("M and C qd, {at}"), &|| {
                     let (m, c) = mass_matrix_and_coriolis(&robot, &q, &qd).unwrap();

@@ -15,7 +15,7 @@ pub(crate) use residual::geodesic_residual_pair;
 pub use residual::{geodesic_residual, ResidualGeometry};
 
 use crate::dynamics::{
-    composite_rigid_body, recursive_newton_euler, recursive_newton_euler_derivative,
+    add_composite_rigid_body, recursive_newton_euler, recursive_newton_euler_derivative,
     require_inertials, SpatialChain,
 };
 use crate::error::Error;
@@ -218,12 +218,7 @@ fn metric_tensor_into(
     }
     metric.add_joint_terms(g);
     if let (Some(w), Some(chain)) = (metric.kinetic_weight(), chain) {
-        let m = composite_rigid_body(chain);
-        for r in 0..g.dim() {
-            for c in 0..g.dim() {
-                g.add_to(r, c, w * m.get(r, c));
-            }
-        }
+        add_composite_rigid_body(chain, w, g);
     }
 }
 
@@ -291,7 +286,7 @@ fn without_pose<R>(
             q,
             #[inline(always)]
             |chain| {
-                g.accumulate(w, &composite_rigid_body(chain));
+                add_composite_rigid_body(chain, w, &mut g);
                 kinetic(w, chain)
             },
         )

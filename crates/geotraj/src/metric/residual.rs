@@ -5,7 +5,7 @@
 
 use super::{weighted_jt, Metric, MetricTerm, PoseWeights};
 use crate::dynamics::{
-    composite_rigid_body, newton_euler_in_link_frames, newton_euler_in_link_frames_pair,
+    add_composite_rigid_body, newton_euler_in_link_frames, newton_euler_in_link_frames_pair,
     recursive_newton_euler, SpatialChain,
 };
 use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames, Jacobian};
@@ -91,7 +91,7 @@ impl<'a> ResidualGeometry<'a> {
         }
         self.metric.add_joint_terms(&mut g);
         if let Some((w, chain)) = &self.kinetic {
-            g.accumulate(*w, &composite_rigid_body(chain));
+            add_composite_rigid_body(chain, *w, &mut g);
         }
         g
     }
@@ -210,6 +210,7 @@ fn residual_of_parts(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::composite_rigid_body;
     use crate::metric::JointMetric;
 
     use crate::robot::urdf::shared_panda as panda;
