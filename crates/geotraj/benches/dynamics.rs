@@ -1,5 +1,6 @@
-//! `cargo bench --bench dynamics`: M(q) (returned, and written into a buffer), C(q, qd) qd and the kinetic-energy boundary-value
-//! solve (collocation, the default, and shooting) on the Panda of `shared/robots/panda.urdf`.
+//! `cargo bench --bench dynamics`: M(q) (returned, and written into a buffer), C(q, qd) qd and
+//! the kinetic-energy boundary-value solve (collocation, the default, and shooting) on the Panda
+//! of `shared/robots/panda.urdf`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::dynamics::{coriolis_vector, mass_matrix, mass_matrix_to};

@@ -338,7 +338,7 @@ fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
             let expected = mass_matrix(&robot, &q).unwrap();
             for buffer in buffers.iter_mut() {
                 mass_matrix_to(&robot, &q, buffer).unwrap();
-                assert!(*buffer == expected, "{:?} vs {expected:?}", buffer.row(0));
+                assert!(*buffer == expected, "{buffer:?} vs {expected:?}");
             }
             let w = rng.random_range(0.01..10.0);
             let mut g =
@@ -346,31 +346,20 @@ fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
             let mut sum = g;
             sum.accumulate(w, &expected);
             add_composite_rigid_body(&SpatialChain::new(&robot, &q).unwrap(), w, &mut g);
-            assert!(g == sum, "{:?} vs {:?}", g.row(0), sum.row(0));
+            assert!(g == sum, "{g:?} vs {sum:?}");
         }
     }
-    // On an error the buffer is left as it was.
+    // On an error a buffer of another size is left as it was (not resized first).
     let robot = random_chains().remove(0);
-    let before = buffers[0];
-    assert!(mass_matrix_to(&robot, &[0.0; 6], &mut buffers[0]).is_err());
-    assert!(buffers[0] == before);
-}
-
-/// The chain's axes and bodies are those of its joints, however many (`SpatialChain` keeps
-/// room for twelve and shows only what it wrote).
-#[test]
-fn a_spatial_chain_shows_one_axis_and_one_body_per_joint() {
-    let mut rng = StdRng::seed_from_u64(13);
-    for robot in random_chains() {
-        let q = random_joint_vector(&mut rng, robot.dof(), 2.5);
-        let chain = SpatialChain::new(&robot, &q).unwrap();
-        assert_eq!(chain.dof(), robot.dof());
-        assert_eq!(chain.axes().len(), robot.dof());
-        assert_eq!(chain.bodies().len(), robot.dof());
-        let from_frames = SpatialChain::from_frames(&robot, &chain_frames(&robot, &q));
-        assert_eq!(from_frames.axes(), chain.axes());
-        assert_eq!(from_frames.bodies(), chain.bodies());
-    }
+    let mut buffer = JointMatrix::from_fn(12, |i, j| (i * 12 + j) as f64);
+    let before = buffer;
+    assert!(mass_matrix_to(&robot, &[0.0; 6], &mut buffer).is_err());
+    assert!(buffer == before);
+    assert!(matches!(
+        mass_matrix_to(&rs06l(), &[0.0; 6], &mut buffer),
+        Err(Error::MissingInertial { .. })
+    ));
+    assert!(buffer == before);
 }
 
 /// Column `i` of `M(q)` is the inverse dynamics of the unit acceleration `e_i` at rest without

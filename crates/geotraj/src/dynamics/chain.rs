@@ -29,7 +29,8 @@ use std::mem::MaybeUninit;
 /// (prismatic).
 ///
 /// The storage has room for [`MAX_JOINTS`] joints, of which the first `n` are written: the
-/// rest is left uninitialised rather than zeroed (zeroing 1.8 kB cost about 6% of `M`'s time),
+/// rest is left uninitialised rather than zeroed (zeroing 1.8 kB cost 2% of `M`'s instructions
+/// and about 6% of its time in alternating runs),
 /// and [`SpatialChain::axes`] and [`SpatialChain::bodies`] give only the written entries.
 #[derive(Clone, Copy)]
 pub struct SpatialChain {
@@ -159,7 +160,7 @@ impl SpatialChain {
     }
 
     /// A chain of no joints about the reference point `reference`, its storage unwritten until
-    /// [`SpatialChain::fill`].
+    /// [`SpatialChain::fill`] or [`SpatialChain::from_frames`] writes it.
     #[inline(always)]
     fn empty(reference: Vector3<f64>) -> SpatialChain {
         SpatialChain {
@@ -178,15 +179,18 @@ impl SpatialChain {
     /// The motion subspaces `S_0 .. S_{n-1}` of the joints.
     #[inline(always)]
     pub fn axes(&self) -> &[Motion] {
-        // SAFETY: every constructor writes entries `0..n` before it sets `n`
-        // (`SpatialChain::fill`, `SpatialChain::from_frames`), and nothing writes them after.
+        // SAFETY: only three functions set `n`: `empty` to 0, and `fill` and `from_frames` after
+        // writing entries `0..n` (`fill` counts its writes, which run consecutively from 0). A
+        // panic on the way leaves `n` as it was. `n <= MAX_JOINTS`, since writing entry
+        // `MAX_JOINTS` would have panicked on the array's bounds. `MaybeUninit<T>` has `T`'s
+        // layout, so the first `n` entries are `n` initialised `Motion`s.
         unsafe { std::slice::from_raw_parts(self.axis.as_ptr().cast::<Motion>(), self.n) }
     }
 
     /// The moving links' rigid bodies, whose spatial inertias about `O` are `I_0 .. I_{n-1}`.
     #[inline(always)]
     pub fn bodies(&self) -> &[RigidBody] {
-        // SAFETY: as for `axes`.
+        // SAFETY: as for `axes`; `body` is written wherever `axis` is.
         unsafe { std::slice::from_raw_parts(self.body.as_ptr().cast::<RigidBody>(), self.n) }
     }
 }
@@ -250,5 +254,51 @@ pub(crate) fn check_joint_count(robot: &Robot, what: &str, values: &[f64]) -> Re
             expected: robot.dof(),
             got: values.len(),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::link_frames::tests::{chain_of, mixed_chain};
+    use crate::dynamics::{mass_matrix, mass_matrix_to};
+    use crate::kinematics::chain_frames;
+    use crate::linalg::JointMatrix;
+    use crate::robot::urdf::shared_panda;
+    use crate::robot::JointKind;
+
+    /// 1, 3, 5 (mixed), 7 (Panda) and 12 joints: the chain shows one axis and one body per
+    /// joint, the same whether built in place or from frames, and `M` written into a
+    /// full-size buffer of other values is `M` returned.
+    #[test]
+    fn a_chain_shows_one_axis_and_one_body_per_joint() {
+        let slanted = Vector3::new(-0.6, 0.2, 0.4);
+        let long: Vec<_> = (0..MAX_JOINTS)
+            .map(|i| match i % 3 {
+                0 => (JointKind::Revolute, Vector3::z()),
+                1 => (JointKind::Revolute, slanted),
+                _ => (JointKind::Prismatic, Vector3::new(0.3, -0.5, 0.8)),
+            })
+            .collect();
+        let robots = [
+            chain_of(&long[..1]),
+            chain_of(&long[..3]),
+            mixed_chain(),
+            shared_panda(),
+            chain_of(&long),
+        ];
+        for robot in robots {
+            let n = robot.dof();
+            let q: Vec<f64> = (0..n).map(|i| 0.3 * i as f64 - 1.1).collect();
+            let chain = SpatialChain::new(&robot, &q).unwrap();
+            assert_eq!(chain.dof(), n);
+            assert_eq!((chain.axes().len(), chain.bodies().len()), (n, n));
+            let from_frames = SpatialChain::from_frames(&robot, &chain_frames(&robot, &q));
+            assert_eq!(from_frames.axes(), chain.axes(), "{n} joints");
+            assert_eq!(from_frames.bodies(), chain.bodies(), "{n} joints");
+            let mut m = JointMatrix::from_fn(MAX_JOINTS, |i, j| (i * MAX_JOINTS + j) as f64);
+            mass_matrix_to(&robot, &q, &mut m).unwrap();
+            assert!(m == mass_matrix(&robot, &q).unwrap(), "{n} joints");
+        }
     }
 }

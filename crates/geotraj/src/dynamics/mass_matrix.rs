@@ -22,8 +22,9 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 
 /// [`mass_matrix`] written into `m`, for loops that evaluate `M(q)` often: it saves zeroing a
 /// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints) and copying it
-/// out, about 10% of the Panda's `M`. `m` takes `robot.dof()` rows whatever its size before;
-/// on an error it is left as it was.
+/// out, for the Panda 3.46k instructions against 3.82k and about 10% of the time in
+/// alternating runs. `m` takes `robot.dof()` rows whatever its size before; on an error it is
+/// left as it was.
 pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(), Error> {
     check_configuration(robot, q)?;
     if m.dim() != robot.dof() {
@@ -61,8 +62,8 @@ fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
 /// inertias constant, but it carries each column's force down the chain: `n (n - 1) / 2`
 /// force transforms and `n - 1` inertia transforms. Written with the placements' sparsity
 /// (a quarter turn moves entries, a joint about `z` mixes two), it counted 4.1k-4.6k
-/// instructions for the Panda's `M` in the eighth session, against 3.87k for this form
-/// (earlier link-frame variants: 5.2k-5.8k).
+/// instructions for the Panda's `M` in the eighth session, against 3.87k for this form then
+/// (3.82k now; earlier link-frame variants: 5.2k-5.8k).
 #[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let mut m = JointMatrix::zeros(chain.dof());
@@ -73,9 +74,10 @@ pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
 /// [`composite_rigid_body`] written into `m`, whose `n x n` entries it sets (all of them).
 ///
 /// # Panics
-/// If `m` is smaller than the chain.
+/// If `m` is not the chain's size.
 #[inline(always)]
 pub fn composite_rigid_body_to(chain: &SpatialChain, m: &mut JointMatrix) {
+    assert_eq!(m.dim(), chain.dof(), "composite_rigid_body_to: matrix size");
     composite_rigid_body_entries(chain, |j, i, mji| {
         m.set(j, i, mji);
         m.set(i, j, mji);
@@ -87,9 +89,14 @@ pub fn composite_rigid_body_to(chain: &SpatialChain, m: &mut JointMatrix) {
 /// entry is rounded as in `g.accumulate(w, &composite_rigid_body(chain))`.
 ///
 /// # Panics
-/// If `g` is smaller than the chain.
+/// If `g` is not the chain's size.
 #[inline(always)]
 pub fn add_composite_rigid_body(chain: &SpatialChain, w: f64, g: &mut JointMatrix) {
+    assert_eq!(
+        g.dim(),
+        chain.dof(),
+        "add_composite_rigid_body: matrix size"
+    );
     composite_rigid_body_entries(chain, |j, i, mji| {
         g.add_to(j, i, w * mji);
         if i != j {

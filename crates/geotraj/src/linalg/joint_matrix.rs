@@ -2,7 +2,9 @@
 
 use super::joint_vector::{axpy_lanes, JointVector, MAX_JOINTS};
 
-/// An `n x n` matrix, `n <= MAX_JOINTS`, stored inline, row-major.
+/// An `n x n` matrix, `n <= MAX_JOINTS`, stored inline, row-major. The storage outside the
+/// `n x n` block is zero: every method keeps it so (`set` and `add_to` outside the block are
+/// caught in debug builds), and the lane-wise products and `==` read it.
 #[derive(Clone, Copy, PartialEq)]
 pub struct JointMatrix {
     n: usize,
@@ -68,12 +70,22 @@ impl JointMatrix {
     /// Sets entry `(row, col)`.
     #[inline]
     pub fn set(&mut self, row: usize, col: usize, value: f64) {
+        debug_assert!(
+            row < self.n && col < self.n,
+            "({row}, {col}) outside {}",
+            self.n
+        );
         self.data[row][col] = value;
     }
 
     /// Adds `value` to entry `(row, col)`.
     #[inline]
     pub fn add_to(&mut self, row: usize, col: usize, value: f64) {
+        debug_assert!(
+            row < self.n && col < self.n,
+            "({row}, {col}) outside {}",
+            self.n
+        );
         self.data[row][col] += value;
     }
 

@@ -283,10 +283,11 @@ mod tests {
         assert!(s == 0.0 && s.is_sign_negative() && c == 1.0);
         for k in -64..=64 {
             let x = k as f64 * FRAC_PI_2;
+            // At 0.0 the step below wraps to a NaN, which is skipped (debug builds check overflow).
             for y in [
                 x,
-                f64::from_bits(x.to_bits() + 1),
-                f64::from_bits(x.to_bits() - 1),
+                f64::from_bits(x.to_bits().wrapping_add(1)),
+                f64::from_bits(x.to_bits().wrapping_sub(1)),
             ] {
                 if y.is_finite() {
                     check(y);
