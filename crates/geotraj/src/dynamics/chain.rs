@@ -30,8 +30,8 @@ use std::mem::MaybeUninit;
 ///
 /// The storage has room for [`MAX_JOINTS`] joints, of which the first `n` are written: the
 /// rest is left uninitialised rather than zeroed (zeroing 1.8 kB cost 2% of `M`'s instructions
-/// and about 6% of its time in alternating runs),
-/// and [`SpatialChain::axes`] and [`SpatialChain::bodies`] give only the written entries.
+/// and about 6% of its time in alternating runs), and [`SpatialChain::axes`] and
+/// [`SpatialChain::bodies`] give only the written entries.
 #[derive(Clone, Copy)]
 pub struct SpatialChain {
     /// Number of joints; entries `0..n` of `axis` and `body` are initialised.

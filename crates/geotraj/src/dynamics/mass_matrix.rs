@@ -22,7 +22,7 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 
 /// [`mass_matrix`] written into `m`, for loops that evaluate `M(q)` often: it saves zeroing a
 /// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints) and copying it
-/// out, for the Panda 3.46k instructions against 3.82k and about 10% of the time in
+/// out, for the Panda 3.47k instructions against 3.83k and about 10% of the time in
 /// alternating runs. `m` takes `robot.dof()` rows whatever its size before; on an error it is
 /// left as it was.
 pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(), Error> {
@@ -63,7 +63,7 @@ fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
 /// force transforms and `n - 1` inertia transforms. Written with the placements' sparsity
 /// (a quarter turn moves entries, a joint about `z` mixes two), it counted 4.1k-4.6k
 /// instructions for the Panda's `M` in the eighth session, against 3.87k for this form then
-/// (3.82k now; earlier link-frame variants: 5.2k-5.8k).
+/// (3.83k now; earlier link-frame variants: 5.2k-5.8k).
 #[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let mut m = JointMatrix::zeros(chain.dof());
