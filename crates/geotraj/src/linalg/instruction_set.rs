@@ -317,14 +317,10 @@ mod tests {
                 .collect()
         };
         // (The pose metric's shooting runs no wrapped kernel: see the module docs.)
-        let runs = [
-            (&moves[0], Metric::kinetic()),
-            (&moves[1], Metric::kinetic()),
-        ];
-        for ((robot, q0, q1), metric) in runs {
-            let solve = || solve_geodesic(robot, &metric, q0, q1, &options).unwrap();
+        for (robot, q0, q1) in &moves {
+            let solve = || solve_geodesic(robot, &Metric::kinetic(), q0, q1, &options).unwrap();
             let n = robot.dof();
-            both(&format!("solve, {n} joints"), &|| {
+            both(&format!("kinetic solve, {n} joints"), &|| {
                 let g = solve();
                 let mut out = path(&g);
                 out.push(g.report.evaluations as u64);
