@@ -64,7 +64,12 @@ fn random_inertial(rng: &mut StdRng) -> Inertial {
 /// A 7-joint chain (revolute and prismatic) with random joint origins and axes, a random base
 /// pose and random, physically valid inertials on the moving links; the base link has none.
 fn random_chain(rng: &mut StdRng) -> Robot {
-    let joints = KINDS
+    random_chain_of(rng, &KINDS)
+}
+
+/// A chain with joints of `kinds`, each with a random origin, axis and inertial.
+fn random_chain_of(rng: &mut StdRng, kinds: &[JointKind]) -> Robot {
+    let joints = kinds
         .iter()
         .enumerate()
         .map(|(i, &kind)| Joint {
@@ -78,14 +83,14 @@ fn random_chain(rng: &mut StdRng) -> Robot {
             limits: JointLimits::position(-3.0, 3.0),
         })
         .collect();
-    let links = (0..=KINDS.len())
+    let links = (0..=kinds.len())
         .map(|i| Link {
             name: format!("l{i}"),
             inertial: (i > 0).then(|| random_inertial(rng)),
         })
         .collect();
     Robot::new(RobotSpec {
-        name: "random7".into(),
+        name: format!("random{}", kinds.len()),
         source: "test".into(),
         base: IsometryMatrix3::from_parts(
             Translation3::from(random_vector(rng, 1.0)),
@@ -367,7 +372,15 @@ fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
 #[test]
 fn mass_matrix_columns_are_rnea_of_unit_accelerations() {
     let mut rng = StdRng::seed_from_u64(2);
-    for robot in random_chains() {
+    // Besides the 7-joint chains, every length from 1 to 12: CRBA takes its dot products in 4,
+    // 8 or 12 lanes as the joint count needs, and this crosses each boundary.
+    let lengths: Vec<Robot> = (1..=geotraj::linalg::MAX_JOINTS)
+        .map(|n| {
+            let kinds: Vec<JointKind> = (0..n).map(|i| KINDS[i % KINDS.len()]).collect();
+            random_chain_of(&mut rng, &kinds)
+        })
+        .collect();
+    for robot in random_chains().into_iter().chain(lengths) {
         let n = robot.dof();
         for _ in 0..20 {
             let q = random_joint_vector(&mut rng, n, 2.5);

@@ -2,10 +2,10 @@
 //! 2008, ch. 6, §6.2 and Table 6.2).
 
 use super::chain::{check_configuration, SpatialChain};
-use super::spatial_inertia::SpatialInertia;
 use crate::error::Error;
 use crate::linalg::JointMatrix;
 use crate::robot::Robot;
+use nalgebra::Vector3;
 
 /// `M(q)`, the symmetric positive definite joint-space inertia matrix with kinetic energy
 /// `T = 1/2 qd^T M(q) qd` (§6.1), of `robot` at `q`.
@@ -22,7 +22,7 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 
 /// [`mass_matrix`] written into `m`, for loops that evaluate `M(q)` often: it saves zeroing a
 /// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints) and copying it
-/// out, for the Panda 3.47k instructions against 3.83k and about 10% of the time in
+/// out, for the Panda 3.31k instructions against 3.68k and about 10% of the time in
 /// alternating runs. `m` takes `robot.dof()` rows whatever its size before; on an error it is
 /// left as it was.
 pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(), Error> {
@@ -63,7 +63,9 @@ fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
 /// force transforms and `n - 1` inertia transforms. Written with the placements' sparsity
 /// (a quarter turn moves entries, a joint about `z` mixes two), it counted 4.1k-4.6k
 /// instructions for the Panda's `M` in the eighth session, against 3.87k for this form then
-/// (3.83k now; earlier link-frame variants: 5.2k-5.8k).
+/// (earlier link-frame variants: 5.2k-5.8k). With the dot products in lanes and the composite
+/// inertia kept by its ten parameters ([`composite_rigid_body_rows`]), this form counts 3.68k
+/// now (3.83k before, in the ninth session).
 #[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let mut m = JointMatrix::zeros(chain.dof());
@@ -71,16 +73,22 @@ pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     m
 }
 
-/// [`composite_rigid_body`] written into `m`, whose `n x n` entries it sets (all of them).
+/// [`composite_rigid_body`] written into `m`, whose `n x n` entries it sets (all of them): each
+/// row in one store of its lanes, then the entries left of the diagonal copied from the rows
+/// above (`M` is symmetric). The lanes past `n` are zero, of either sign, for finite `S`
+/// (clearing them exactly cost 7% of `M`'s instructions).
 ///
 /// # Panics
 /// If `m` is not the chain's size.
 #[inline(always)]
 pub fn composite_rigid_body_to(chain: &SpatialChain, m: &mut JointMatrix) {
     assert_eq!(m.dim(), chain.dof(), "composite_rigid_body_to: matrix size");
-    composite_rigid_body_entries(chain, |j, i, mji| {
-        m.set(j, i, mji);
-        m.set(i, j, mji);
+    let rows = m.rows_mut();
+    composite_rigid_body_rows(chain, |j, row| {
+        rows[j][..row.len()].copy_from_slice(row);
+        for i in 0..j {
+            rows[j][i] = rows[i][j];
+        }
     });
 }
 
@@ -97,24 +105,122 @@ pub fn add_composite_rigid_body(chain: &SpatialChain, w: f64, g: &mut JointMatri
         chain.dof(),
         "add_composite_rigid_body: matrix size"
     );
-    composite_rigid_body_entries(chain, |j, i, mji| {
-        g.add_to(j, i, w * mji);
-        if i != j {
-            g.add_to(i, j, w * mji);
+    let n = chain.dof();
+    composite_rigid_body_rows(chain, |j, row| {
+        g.add_to(j, j, w * row[j]);
+        for (i, &mji) in row.iter().enumerate().take(n).skip(j + 1) {
+            let wm = w * mji;
+            g.add_to(j, i, wm);
+            g.add_to(i, j, wm);
         }
     });
 }
 
-/// CRBA's recursion: calls `entry(j, i, M_ji)` for every `j <= i`, `i` from the tip down.
+/// CRBA's recursion: calls `row(j, r)` for every joint `j` from the base up, with
+/// `r[i] = M_ji` for `i >= j` (the entries before `j` are not `M`'s; those from `n` on are
+/// `S_j . 0`, zero of either sign for a finite `S_j`). `r` has 4, 8 or
+/// [`crate::linalg::MAX_JOINTS`] lanes.
+///
+/// The tip-to-base pass forms the composite inertias and the forces `f_i = I^c_i S_i`, kept
+/// component by component across the joints; row `j` is then `S_j^T [f_0 .. f_{n-1}]`, six
+/// products in lanes over the joints `i` (4, 8 or 12 lanes as the joint count needs).
+/// Each lane adds as [`super::spatial::Motion::dot`] does, so every entry has the same bits
+/// as `S_j . f_i` taken one at a time.
 #[inline(always)]
-fn composite_rigid_body_entries(chain: &SpatialChain, mut entry: impl FnMut(usize, usize, f64)) {
+fn composite_rigid_body_rows(chain: &SpatialChain, row: impl FnMut(usize, &[f64])) {
+    match chain.dof() {
+        0..=4 => composite_rigid_body_rows_in::<4>(chain, row),
+        5..=8 => composite_rigid_body_rows_in::<8>(chain, row),
+        _ => composite_rigid_body_rows_in::<{ crate::linalg::MAX_JOINTS }>(chain, row),
+    }
+}
+
+#[inline(always)]
+fn composite_rigid_body_rows_in<const W: usize>(
+    chain: &SpatialChain,
+    mut row: impl FnMut(usize, &[f64]),
+) {
     let (axes, bodies) = (chain.axes(), chain.bodies());
-    let mut composite = SpatialInertia::zero();
-    for i in (0..axes.len()).rev() {
-        composite += bodies[i].spatial_inertia();
-        let f = composite.apply(&axes[i]);
-        for j in 0..i + 1 {
-            entry(j, i, axes[j].dot(&f));
+    let n = axes.len();
+    // forces[k][i]: component k of f_i (moment, then force); zero past the last joint.
+    let mut forces = [[0.0; W]; 6];
+    let mut composite = CompositeInertia::zero();
+    for i in (0..n).rev() {
+        composite.add(&bodies[i]);
+        let (moment, force) = composite.apply(&axes[i]);
+        for k in 0..3 {
+            forces[k][i] = moment[k];
+            forces[k + 3][i] = force[k];
         }
+    }
+    for (j, s) in axes.iter().enumerate() {
+        let (w, v) = (&s.angular, &s.linear);
+        let mut r = [0.0; W];
+        for (l, rl) in r.iter_mut().enumerate() {
+            let moment = w[0] * forces[0][l] + w[1] * forces[1][l] + w[2] * forces[2][l];
+            let force = v[0] * forces[3][l] + v[1] * forces[4][l] + v[2] * forces[5][l];
+            *rl = moment + force;
+        }
+        row(j, &r);
+    }
+}
+
+/// CRBA's composite inertia `I^c = [I_O, h~; h~^T, m 1]` about `O` (eq. 2.63), by its ten
+/// parameters: the mass, the first moment `h` and the six entries of the symmetric `I_O`
+/// (ten running sums rather than [`super::SpatialInertia`]'s thirteen).
+#[derive(Clone, Copy)]
+struct CompositeInertia {
+    mass: f64,
+    first_moment: Vector3<f64>,
+    /// `I_O`'s entries `xx, yy, zz, xy, xz, yz`.
+    rotational: [f64; 6],
+}
+
+impl CompositeInertia {
+    #[inline(always)]
+    fn zero() -> CompositeInertia {
+        CompositeInertia {
+            mass: 0.0,
+            first_moment: Vector3::zeros(),
+            rotational: [0.0; 6],
+        }
+    }
+
+    /// Adds a body of mass `m`, centre of mass `c` and central inertia `I_c`: `h = m c` and,
+    /// by the parallel-axis theorem, `I_O = I_c + (h . c) 1 - h c^T`, as
+    /// [`super::RigidBody::spatial_inertia`] computes them.
+    #[inline(always)]
+    fn add(&mut self, body: &super::RigidBody) {
+        let (m, c, central) = (body.mass, &body.center_of_mass, &body.central);
+        let h = c * m;
+        let hc = h.dot(c);
+        let entry = |j: usize, k: usize| central[(j, k)] - h[j] * c[k];
+        let entries = [
+            entry(0, 0) + hc,
+            entry(1, 1) + hc,
+            entry(2, 2) + hc,
+            entry(0, 1),
+            entry(0, 2),
+            entry(1, 2),
+        ];
+        self.mass += m;
+        self.first_moment += h;
+        for (sum, e) in self.rotational.iter_mut().zip(entries) {
+            *sum += e;
+        }
+    }
+
+    /// `I s` for the motion `s = [w; v]`: the moment `I_O w + h x v` and the force
+    /// `m v - h x w` (as [`super::SpatialInertia::apply`]).
+    #[inline(always)]
+    fn apply(&self, s: &super::spatial::Motion) -> (Vector3<f64>, Vector3<f64>) {
+        let (w, v, h) = (&s.angular, &s.linear, &self.first_moment);
+        let [xx, yy, zz, xy, xz, yz] = self.rotational;
+        let iw = Vector3::new(
+            xx * w[0] + xy * w[1] + xz * w[2],
+            xy * w[0] + yy * w[1] + yz * w[2],
+            xz * w[0] + yz * w[1] + zz * w[2],
+        );
+        (iw + h.cross(v), v * self.mass - h.cross(w))
     }
 }
