@@ -1,6 +1,6 @@
 //! `cargo bench --bench dynamics`: M(q) (returned, and written into a buffer), C(q, qd) qd and
 //! the kinetic-energy boundary-value solve (collocation, the default, and shooting) on the Panda
-//! of `shared/robots/panda.urdf`.
+//! of `shared/robots/panda.urdf`; before and after them, the core's clock (on x86-64).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::dynamics::{coriolis_vector, mass_matrix, mass_matrix_to};
@@ -21,7 +21,38 @@ fn panda() -> geotraj::Robot {
     robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
 }
 
+/// 1000 additions, each on the result of the one before: one cycle each on every x86-64 core,
+/// so that `1000 / t` (t in ns) is the clock in GHz the other benchmarks ran at. This machine's
+/// clock moves between runs (2.1-2.3 GHz in slow phases), and figures in cycles compare across
+/// them.
+#[cfg(target_arch = "x86_64")]
+fn dependent_additions(mut x: u64) -> u64 {
+    for _ in 0..125 {
+        // SAFETY: register arithmetic only.
+        unsafe {
+            std::arch::asm!(
+                "add {0}, 1", "add {0}, 1", "add {0}, 1", "add {0}, 1",
+                "add {0}, 1", "add {0}, 1", "add {0}, 1", "add {0}, 1",
+                inout(reg) x,
+                options(nomem, nostack),
+            );
+        }
+    }
+    x
+}
+
+/// The clock, as [`dependent_additions`] measures it (`when`: before or after the others).
+fn bench_clock(c: &mut Criterion, when: &str) {
+    #[cfg(target_arch = "x86_64")]
+    c.bench_function(&format!("clock {when}: 1000 dependent additions"), |b| {
+        b.iter(|| dependent_additions(black_box(0)))
+    });
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (c, when);
+}
+
 fn bench_dynamics(c: &mut Criterion) {
+    bench_clock(c, "before");
     let robot = panda();
     let q = [0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.5];
     let qd = [0.1, -0.2, 0.3, 0.1, -0.1, 0.2, 0.05];
@@ -67,6 +98,7 @@ fn bench_dynamics(c: &mut Criterion) {
     c.bench_function("panda kinetic boundary-value solve, shooting", |b| {
         b.iter(|| solve_geodesic(&robot, &kinetic, black_box(&q), &q1, &shooting).unwrap())
     });
+    bench_clock(c, "after");
 }
 
 criterion_group!(benches, bench_dynamics);
