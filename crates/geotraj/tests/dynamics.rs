@@ -369,6 +369,36 @@ fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
 
 /// Column `i` of `M(q)` is the inverse dynamics of the unit acceleration `e_i` at rest without
 /// gravity (Pinocchio's cross-check of `crba` against `rnea`).
+/// CRBA writes whole rows of 4, 8 or 12 lanes; the storage outside the `n x n` block must read
+/// 0 afterwards (`JointMatrix`'s rule), for every joint count and whatever the buffer held.
+#[test]
+fn mass_matrix_leaves_zeros_outside_its_block() {
+    let mut rng = StdRng::seed_from_u64(9);
+    let size = geotraj::linalg::MAX_JOINTS;
+    for n in 1..=size {
+        let kinds: Vec<JointKind> = (0..n).map(|i| KINDS[i % KINDS.len()]).collect();
+        let robot = random_chain_of(&mut rng, &kinds);
+        let q = random_joint_vector(&mut rng, n, 2.5);
+        let mut reused = JointMatrix::zeros(n);
+        for _ in 0..2 {
+            mass_matrix_to(&robot, &q, &mut reused).unwrap();
+        }
+        let mut resized = JointMatrix::from_fn(size, |i, j| 1.0 + (i * size + j) as f64);
+        mass_matrix_to(&robot, &q, &mut resized).unwrap();
+        for (what, m) in [
+            ("returned", mass_matrix(&robot, &q).unwrap()),
+            ("reused", reused),
+            ("resized", resized),
+        ] {
+            for r in 0..size {
+                for c in (0..size).filter(|&c| r >= n || c >= n) {
+                    assert_eq!(m.get(r, c), 0.0, "{n} joints, {what}: entry ({r}, {c})");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn mass_matrix_columns_are_rnea_of_unit_accelerations() {
     let mut rng = StdRng::seed_from_u64(2);

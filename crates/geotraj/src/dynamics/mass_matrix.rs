@@ -11,7 +11,9 @@ use nalgebra::Vector3;
 /// `T = 1/2 qd^T M(q) qd` (§6.1), of `robot` at `q`.
 ///
 /// Fails with [`Error::JointCount`] when `q` has the wrong length and
-/// [`Error::MissingInertial`] when a moving link has no mass properties.
+/// [`Error::MissingInertial`] when a moving link has no mass properties. `q` is not checked
+/// for NaN (as in every dynamics kernel here: callers validate their inputs once, as the CLI
+/// does with [`Robot::check_joint_values`]); a NaN `q` gives a NaN `M`.
 /// [`mass_matrix_to`] writes the same matrix into a buffer the caller keeps.
 // Inlined, the matrix is built where the caller keeps the result: one 1.2 kB copy fewer
 // (3.43k instructions for the Panda, against 3.68k as a call).
@@ -58,8 +60,9 @@ fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
 /// (Table 6.2 accumulates `I^c_{lambda(i)} += ^{lambda(i)}X_i^* I^c_i ^iX_{lambda(i)}`; here
 /// all inertias share one frame and the transform is the identity), gives
 /// `M_ji = M_ij = S_j^T I^c_i S_i` for `j <= i`: the joint-`j` force needed to give the
-/// composite body `i` the unit motion `S_i`. Cost: `n` inertia-times-motion products and
-/// `n (n + 1) / 2` six-dimensional dot products.
+/// composite body `i` the unit motion `S_i`. Cost: `n` inertia-times-motion products and `n`
+/// rows of six-dimensional dot products, each taken in 4, 8 or 12 lanes at once (`n W` dot
+/// products, of which `n (n + 1) / 2` are `M`'s entries: for the Panda 56 and 28).
 ///
 /// Table 6.2 as printed, in link coordinates, needs no world poses and keeps the links'
 /// inertias constant, but it carries each column's force down the chain: `n (n - 1) / 2`
@@ -67,8 +70,8 @@ fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
 /// (a quarter turn moves entries, a joint about `z` mixes two), it counted 4.1k-4.6k
 /// instructions for the Panda's `M` in the eighth session, against 3.87k for this form then
 /// (earlier link-frame variants: 5.2k-5.8k). With the dot products in lanes and the composite
-/// inertia kept by its ten parameters ([`composite_rigid_body_rows`]), this form counts 3.68k
-/// now (3.83k before, in the ninth session).
+/// inertia kept by its ten parameters (tenth session), [`mass_matrix`] counts 3.68k as a call
+/// (3.83k before) and 3.43k inlined.
 #[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let mut m = JointMatrix::zeros(chain.dof());
@@ -78,8 +81,9 @@ pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
 
 /// [`composite_rigid_body`] written into `m`, whose `n x n` entries it sets (all of them): each
 /// row in one store of its lanes, then the entries left of the diagonal copied from the rows
-/// above (`M` is symmetric). The lanes past `n` are zero, of either sign, for finite `S`
-/// (clearing them exactly cost 7% of `M`'s instructions).
+/// above (`M` is symmetric). The lanes past `n` get `S_j . 0`: zero (of either sign) for a
+/// finite chain, NaN for a chain at a NaN `q` (clearing them after the rows cost 1% of `M`'s
+/// instructions, and inside them 7%).
 ///
 /// # Panics
 /// If `m` is not the chain's size.

@@ -4,8 +4,9 @@ use super::joint_vector::{axpy_lanes, JointVector, MAX_JOINTS};
 
 /// An `n x n` matrix, `n <= MAX_JOINTS`, stored inline, row-major. The storage outside the
 /// `n x n` block is zero: every method keeps it so for finite scale factors (`set` and
-/// `add_to` outside the block are caught in debug builds), and the lane-wise products and `==`
-/// read it.
+/// `add_to` outside the block are caught in debug builds), as does
+/// [`crate::dynamics::mass_matrix`] for a finite `q`, and the lane-wise products and `==` read
+/// it.
 #[derive(Clone, Copy, PartialEq)]
 pub struct JointMatrix {
     n: usize,
