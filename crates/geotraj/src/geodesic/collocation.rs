@@ -35,6 +35,7 @@ use super::frozen_linearization::{velocity_coupling, FrozenCoupling, FrozenSolve
 use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
 use crate::linalg::instruction_set::fastest;
+use crate::linalg::joint_vector::max_or_nan;
 use crate::linalg::spd_inverse::spd_inverse_in_place;
 use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::{
@@ -528,7 +529,7 @@ impl<'a> Stage<'a> {
         let mut size = 0.0_f64;
         for (chunk, d) in out.chunks_exact_mut(dof).zip(&self.dq) {
             chunk.copy_from_slice(d);
-            size = size.max(d.max_abs());
+            size = max_or_nan(size, d.max_abs());
         }
         self.moved += size;
         Ok(size)
@@ -588,7 +589,10 @@ impl<'a> Stage<'a> {
         for k in 0..options.max_iterations {
             self.set_flat(&x);
             let size = self.correction(&mut f)?;
-            let speed = self.v.iter().fold(0.0_f64, |m, v| m.max(v.max_abs()));
+            let speed = self
+                .v
+                .iter()
+                .fold(0.0_f64, |m, v| max_or_nan(m, v.max_abs()));
             let fail = |detail: String| Error::CollocationNoConvergence {
                 iterations: done + k + 1,
                 correction: size,

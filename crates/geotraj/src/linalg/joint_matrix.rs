@@ -1,6 +1,6 @@
 //! A square joint-space matrix with fixed capacity, stored inline (no heap).
 
-use super::joint_vector::{axpy_lanes, JointVector, MAX_JOINTS};
+use super::joint_vector::{axpy_lanes, max_or_nan, JointVector, MAX_JOINTS};
 
 /// An `n x n` matrix, `n <= MAX_JOINTS`, stored inline, row-major. The storage outside the
 /// `n x n` block is zero: every method keeps it so for finite scale factors (`set` and
@@ -145,10 +145,10 @@ impl JointMatrix {
         JointMatrix::from_fn(self.n, |i, j| self.get(j, i))
     }
 
-    /// Largest absolute entry.
+    /// Largest absolute entry; NaN when an entry is NaN.
     pub fn max_abs(&self) -> f64 {
         (0..self.n).fold(0.0, |m, i| {
-            self.row(i).iter().fold(m, |m, x| m.max(x.abs()))
+            self.row(i).iter().fold(m, |m, x| max_or_nan(m, x.abs()))
         })
     }
 

@@ -27,6 +27,17 @@ pub(crate) fn axpy_lanes(y: &mut [f64; MAX_JOINTS], k: f64, x: &[f64; MAX_JOINTS
     }
 }
 
+/// The larger of `a` and `b`, and NaN when either is NaN: `f64::max` returns the other one,
+/// which lets a NaN entry pass for a small one in a convergence test.
+#[inline(always)]
+pub(crate) fn max_or_nan(a: f64, b: f64) -> f64 {
+    if a > b || a.is_nan() {
+        a
+    } else {
+        b
+    }
+}
+
 /// A vector of `len <= MAX_JOINTS` joint values (rad for revolute, m for prismatic joints),
 /// stored inline. Dereferences to `[f64]` of length `len`.
 #[derive(Clone, Copy, PartialEq)]
@@ -107,9 +118,9 @@ impl JointVector {
         self.iter().zip(other.iter()).map(|(a, b)| a * b).sum()
     }
 
-    /// Largest absolute value (0 for an empty vector).
+    /// Largest absolute value (0 for an empty vector); NaN when an entry is NaN.
     pub fn max_abs(&self) -> f64 {
-        self.iter().fold(0.0, |m, x| m.max(x.abs()))
+        self.iter().fold(0.0, |m, x| max_or_nan(m, x.abs()))
     }
 
     /// Euclidean norm.
@@ -165,5 +176,30 @@ impl AsRef<[f64]> for JointVector {
 impl std::fmt::Debug for JointVector {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_list().entries(self.iter()).finish()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::JointMatrix;
+
+    /// A NaN entry must not read as a small one: the collocation's convergence and runaway
+    /// tests take `max_abs` of its corrections and velocities (with `f64::max` a NaN
+    /// correction read as 0, converged).
+    #[test]
+    fn max_abs_is_nan_when_an_entry_is() {
+        for k in 0..4 {
+            let mut v = JointVector::from_fn(4, |i| i as f64 - 1.5);
+            v[k] = f64::NAN;
+            assert!(v.max_abs().is_nan(), "NaN at {k}");
+            let m =
+                JointMatrix::from_fn(4, |i, j| if (i, j) == (k, 3 - k) { f64::NAN } else { 1.0 });
+            assert!(m.max_abs().is_nan(), "NaN at ({k}, {})", 3 - k);
+        }
+        assert_eq!(JointVector::from_fn(3, |i| -(i as f64)).max_abs(), 2.0);
+        assert_eq!(JointVector::zeros(0).max_abs(), 0.0);
+        assert_eq!(max_or_nan(-1.0, 2.0), 2.0);
+        assert!(max_or_nan(f64::NAN, 1.0).is_nan() && max_or_nan(1.0, f64::NAN).is_nan());
     }
 }
