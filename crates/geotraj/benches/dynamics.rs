@@ -23,8 +23,8 @@ fn panda() -> geotraj::Robot {
 
 /// 1000 additions, each on the result of the one before: one cycle each on every x86-64 core,
 /// so that `1000 / t` (t in ns) is the clock in GHz the other benchmarks ran at. This machine's
-/// clock moves between runs (2.1-2.3 GHz in slow phases), and figures in cycles compare across
-/// them.
+/// clock moves between runs and within them (2.0-2.3 GHz in its slow phases), and figures in
+/// cycles compare across them.
 #[cfg(target_arch = "x86_64")]
 fn dependent_additions(mut x: u64) -> u64 {
     for _ in 0..125 {

@@ -26,9 +26,10 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 }
 
 /// [`mass_matrix`] written into `m`, for loops that evaluate `M(q)` often: it saves zeroing a
-/// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints) and copying it
-/// out, for the Panda 3.31k instructions against 3.68k and about 10% of the time in
-/// alternating runs. `m` takes `robot.dof()` rows whatever its size before; on an error it is
+/// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints), for the
+/// Panda 3.31k instructions against 3.43k for `mass_matrix` inlined (3.68k as a call, which
+/// also copies the matrix out; that form took about 10% more time in the ninth session's
+/// alternating runs). `m` takes `robot.dof()` rows whatever its size before; on an error it is
 /// left as it was.
 pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(), Error> {
     check_configuration(robot, q)?;
