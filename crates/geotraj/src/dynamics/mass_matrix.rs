@@ -194,25 +194,23 @@ impl CompositeInertia {
         }
     }
 
-    /// Adds a body of mass `m`, centre of mass `c` and central inertia `I_c`: `h = m c` and,
-    /// by the parallel-axis theorem, `I_O = I_c + (h . c) 1 - h c^T`, as
-    /// [`super::RigidBody::spatial_inertia`] computes them.
+    /// Adds a body's spatial inertia about `O` ([`super::RigidBody::spatial_inertia`]: `h = m c`
+    /// and, by the parallel-axis theorem, `I_O = I_c + (h . c) 1 - h c^T`), of whose symmetric
+    /// `I_O` the six distinct entries are summed.
     #[inline(always)]
     fn add(&mut self, body: &super::RigidBody) {
-        let (m, c, central) = (body.mass, &body.center_of_mass, &body.central);
-        let h = c * m;
-        let hc = h.dot(c);
-        let entry = |j: usize, k: usize| central[(j, k)] - h[j] * c[k];
+        let inertia = body.spatial_inertia();
+        let r = &inertia.rotational;
         let entries = [
-            entry(0, 0) + hc,
-            entry(1, 1) + hc,
-            entry(2, 2) + hc,
-            entry(0, 1),
-            entry(0, 2),
-            entry(1, 2),
+            r[(0, 0)],
+            r[(1, 1)],
+            r[(2, 2)],
+            r[(0, 1)],
+            r[(0, 2)],
+            r[(1, 2)],
         ];
-        self.mass += m;
-        self.first_moment += h;
+        self.mass += inertia.mass;
+        self.first_moment += inertia.first_moment;
         for (sum, e) in self.rotational.iter_mut().zip(entries) {
             *sum += e;
         }
