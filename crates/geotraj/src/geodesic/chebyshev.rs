@@ -10,7 +10,6 @@
 
 use crate::linalg::complex::Complex;
 use crate::linalg::instruction_set::fastest;
-use crate::linalg::joint_vector::max_or_nan;
 use crate::linalg::real_eigen::{
     complex_pair_of_block, quasi_triangular_eigenvector, MAX_EIGENVECTOR_CONDITION,
 };
@@ -376,9 +375,10 @@ impl ChebyshevGrid {
             }
         }
         // a_{N-1} = (2 / N) sum'' ..., a_N = (1 / N) sum'' ...
-        (0..values[0].len())
-            .map(|i| (2.0 * last[0][i]).abs() / n + last[1][i].abs() / n)
-            .fold(0.0, max_or_nan)
+        JointVector::from_fn(values[0].len(), |i| {
+            (2.0 * last[0][i]).abs() / n + last[1][i].abs() / n
+        })
+        .max_abs()
     }
 }
 

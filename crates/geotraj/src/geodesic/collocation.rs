@@ -30,12 +30,12 @@
 //! fails fast with [`Error::CollocationNoConvergence`], and [`super::solve_geodesic`] falls back to
 //! shooting.
 
-use super::chebyshev::ChebyshevGrid;
+use super::chebyshev::{ChebyshevGrid, MAX_CACHED_DEGREE};
 use super::frozen_linearization::{velocity_coupling, FrozenCoupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
 use crate::linalg::instruction_set::fastest;
-use crate::linalg::joint_vector::max_or_nan;
+use crate::linalg::joint_vector::max_abs_of;
 use crate::linalg::spd_inverse::spd_inverse_in_place;
 use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::{
@@ -297,12 +297,30 @@ impl MetricSamples {
         grid: &ChebyshevGrid,
         q: &[JointVector],
     ) -> Result<Vec<JointMatrix>, Error> {
-        let mut weights = vec![0.0; self.g.len()];
+        let mut out = Vec::new();
+        self.inverse_at_nodes_into(robot, metric, threshold, grid, q, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`MetricSamples::inverse_at_nodes`] into `out` (resized; its allocation is reused).
+    fn inverse_at_nodes_into(
+        &self,
+        robot: &Robot,
+        metric: &Metric,
+        threshold: f64,
+        grid: &ChebyshevGrid,
+        q: &[JointVector],
+        out: &mut Vec<JointMatrix>,
+    ) -> Result<(), Error> {
+        let mut weights = [0.0; MAX_CACHED_DEGREE + 1];
+        let weights = &mut weights[..self.g.len()];
         // Interpolated and inverted in place.
-        let mut out = vec![JointMatrix::zeros(self.g[0].dim()); grid.nodes().len()];
+        let zero = JointMatrix::zeros(self.g[0].dim());
+        out.clear();
+        out.resize(grid.nodes().len(), zero);
         for (i, (&s, g)) in grid.nodes().iter().zip(out.iter_mut()).enumerate() {
             let inverted = fastest!({
-                self.grid.interpolation_weights(s, &mut weights);
+                self.grid.interpolation_weights(s, weights);
                 // Where the grids share a node, one weight is 1 and the others 0.
                 for (w, gj) in weights.iter().zip(&self.g).filter(|(w, _)| **w != 0.0) {
                     g.accumulate(*w, gj);
@@ -319,7 +337,7 @@ impl MetricSamples {
                 }
             }
         }
-        Ok(out)
+        Ok(())
     }
 }
 
@@ -341,6 +359,42 @@ fn interpolate_matrices(
         }
     });
     out
+}
+
+/// A stage's working vectors, handed from one degree to the next: `dq/ds` and `d^2q/ds^2` at
+/// the nodes; the acceleration correction, the path correction and the frozen solve's scratch
+/// at the interior nodes.
+struct NodeVectors {
+    v: Vec<JointVector>,
+    a: Vec<JointVector>,
+    da: Vec<JointVector>,
+    dq: Vec<JointVector>,
+    work: Vec<JointVector>,
+}
+
+impl NodeVectors {
+    /// Empty, with room for a grid of `nodes` nodes.
+    fn with_capacity(nodes: usize) -> NodeVectors {
+        let room = || Vec::with_capacity(nodes);
+        NodeVectors {
+            v: room(),
+            a: room(),
+            da: room(),
+            dq: room(),
+            work: room(),
+        }
+    }
+
+    /// Sized for the grid of `degree` (zeros of length `dof` where they are new; the values
+    /// kept are overwritten before they are read).
+    fn resize(&mut self, dof: usize, degree: usize) {
+        let zero = JointVector::zeros(dof);
+        self.v.resize(degree + 1, zero);
+        self.a.resize(degree + 1, zero);
+        for interior in [&mut self.da, &mut self.dq, &mut self.work] {
+            interior.resize(degree - 1, zero);
+        }
+    }
 }
 
 /// The problem at one degree: grid, node values, the preconditioner (`G^{-1}` at the nodes,
@@ -396,19 +450,23 @@ impl<'a> Stage<'a> {
         let samples = MetricSamples::along(robot, metric, grid, &q, None);
         let inverse = samples.inverse_at_nodes(robot, metric, threshold, grid, &q)?;
         let n = grid.degree();
-        let mut v = q.clone();
-        grid.differentiate(&q, &mut v);
+        // Room for the next degree too, which is at most twice this one.
+        let mut vectors = NodeVectors::with_capacity(2 * n + 1);
+        vectors.resize(robot.dof(), n);
+        grid.differentiate(&q, &mut vectors.v);
         let mid = n / 2;
         let coupling = FrozenCoupling::new(&velocity_coupling(
             robot,
             metric,
             &inverse[mid],
             &q[mid],
-            &v[mid],
+            &vectors.v[mid],
         ))
         .map(Box::new);
         let evaluations = samples.evaluations + robot.dof() + 1;
-        let mut stage = Stage::with(robot, metric, threshold, grid, q, samples, coupling);
+        let mut stage = Stage::with(
+            robot, metric, threshold, grid, q, samples, coupling, vectors,
+        );
         stage.inverse = inverse;
         stage.evaluations = evaluations;
         Ok(stage)
@@ -420,6 +478,14 @@ impl<'a> Stage<'a> {
     /// as inverting there, measured, at a fraction of the cost).
     fn refine(self, grid: &'static ChebyshevGrid, q: Vec<JointVector>) -> Stage<'a> {
         let inverse = interpolate_matrices(self.grid, &self.inverse, grid);
+        let mut vectors = NodeVectors {
+            v: self.v,
+            a: self.a,
+            da: self.da,
+            dq: self.dq,
+            work: self.work,
+        };
+        vectors.resize(self.robot.dof(), grid.degree());
         let mut stage = Stage::with(
             self.robot,
             self.metric,
@@ -428,11 +494,13 @@ impl<'a> Stage<'a> {
             q,
             self.samples,
             self.coupling,
+            vectors,
         );
         stage.inverse = inverse;
         stage
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn with(
         robot: &'a Robot,
         metric: &'a Metric,
@@ -441,9 +509,9 @@ impl<'a> Stage<'a> {
         q: Vec<JointVector>,
         samples: MetricSamples,
         coupling: Option<Box<FrozenCoupling>>,
+        vectors: NodeVectors,
     ) -> Stage<'a> {
-        let n = grid.degree();
-        let zero = JointVector::zeros(robot.dof());
+        let NodeVectors { v, a, da, dq, work } = vectors;
         Stage {
             robot,
             metric,
@@ -458,11 +526,11 @@ impl<'a> Stage<'a> {
                 .and_then(|(op, coupling)| FrozenSolver::new(op, coupling))
                 .map(Box::new),
             coupling,
-            v: vec![zero; n + 1],
-            a: vec![zero; n + 1],
-            da: vec![zero; n - 1],
-            dq: vec![zero; n - 1],
-            work: vec![zero; n - 1],
+            v,
+            a,
+            da,
+            dq,
+            work,
             moved: 0.0,
             evaluations: 0,
         }
@@ -508,12 +576,13 @@ impl<'a> Stage<'a> {
                 Some(&self.samples),
             );
             self.evaluations += self.samples.evaluations - before;
-            self.inverse = self.samples.inverse_at_nodes(
+            self.samples.inverse_at_nodes_into(
                 self.robot,
                 self.metric,
                 self.threshold,
                 self.grid,
                 &self.q,
+                &mut self.inverse,
             )?;
         }
         self.grid.differentiate(&self.q, &mut self.v);
@@ -526,11 +595,10 @@ impl<'a> Stage<'a> {
             None => self.grid.solve_interior(&self.da, &mut self.dq),
         }
         let dof = self.robot.dof();
-        let mut size = 0.0_f64;
         for (chunk, d) in out.chunks_exact_mut(dof).zip(&self.dq) {
             chunk.copy_from_slice(d);
-            size = max_or_nan(size, d.max_abs());
         }
+        let size = fastest!(max_abs_of(&self.dq));
         self.moved += size;
         Ok(size)
     }
@@ -553,13 +621,13 @@ impl<'a> Stage<'a> {
                     [&a[i], &a[i + 1]],
                 );
                 for (k, r) in r.iter().enumerate() {
-                    self.da[i - 1 + k] = self.inverse[i + k].transpose_mul_vector(r).scaled(-1.0);
+                    self.da[i - 1 + k] = self.inverse[i + k].transpose_mul_vector_scaled(-1.0, r);
                 }
                 i += 2;
             } else {
                 let r =
                     geodesic_residual(self.robot, self.metric, &self.q[i], &self.v[i], &self.a[i]);
-                self.da[i - 1] = self.inverse[i].transpose_mul_vector(&r).scaled(-1.0);
+                self.da[i - 1] = self.inverse[i].transpose_mul_vector_scaled(-1.0, &r);
                 i += 1;
             }
         }
@@ -589,10 +657,7 @@ impl<'a> Stage<'a> {
         for k in 0..options.max_iterations {
             self.set_flat(&x);
             let size = self.correction(&mut f)?;
-            let speed = self
-                .v
-                .iter()
-                .fold(0.0_f64, |m, v| max_or_nan(m, v.max_abs()));
+            let speed = fastest!(max_abs_of(&self.v));
             let fail = |detail: String| Error::CollocationNoConvergence {
                 iterations: done + k + 1,
                 correction: size,

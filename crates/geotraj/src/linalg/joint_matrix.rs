@@ -109,14 +109,36 @@ impl JointMatrix {
     }
 
     /// `self^T * x`, as the combination `sum_i x_i row_i` of the rows: a fixed trip count per
-    /// row that vectorizes (for a symmetric matrix, `self * x`).
+    /// row that vectorizes (for a symmetric matrix, `self * x`). The sum runs over the rows in
+    /// order from `0`, in lanes of 4, 8 or 12 chosen once for all rows.
     #[inline(always)]
     pub fn transpose_mul_vector(&self, x: &JointVector) -> JointVector {
-        let mut out = JointVector::zeros(self.n);
-        for (row, xi) in self.data[..self.n].iter().zip(x.iter()) {
-            out.accumulate_slice(*xi, row);
+        self.transpose_mul_vector_scaled(1.0, x)
+    }
+
+    /// `k self^T x`: [`JointMatrix::transpose_mul_vector`] with each lane multiplied by `k`
+    /// at the end (for `k = -1` the same bits, negated).
+    #[inline(always)]
+    pub fn transpose_mul_vector_scaled(&self, k: f64, x: &JointVector) -> JointVector {
+        #[inline(always)]
+        fn lanes<const W: usize>(m: &JointMatrix, k: f64, x: &JointVector) -> JointVector {
+            let mut acc = [0.0; W];
+            for (row, xi) in m.data[..m.n].iter().zip(x.iter()) {
+                for l in 0..W {
+                    acc[l] += xi * row[l];
+                }
+            }
+            for a in acc.iter_mut() {
+                *a *= k;
+            }
+            JointVector::from_lanes(m.n, &acc)
         }
-        out
+        debug_assert_eq!(self.n, x.len());
+        match self.n {
+            0..=4 => lanes::<4>(self, k, x),
+            5..=8 => lanes::<8>(self, k, x),
+            _ => lanes::<MAX_JOINTS>(self, k, x),
+        }
     }
 
     /// `x^T self y`.

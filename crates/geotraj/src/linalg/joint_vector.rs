@@ -38,6 +38,36 @@ pub(crate) fn max_or_nan(a: f64, b: f64) -> f64 {
     }
 }
 
+/// `max |x|` over every entry of every vector in `vectors` (all of one length; 0 for none), and
+/// NaN when an entry is NaN: in lanes of 4, 8 or 12 by the length (the lanes past it are zero in
+/// every vector), each keeping its running maximum and a running sum of the `|x|`, which is NaN
+/// exactly when some entry is (a sum of non-negative values overflows to infinity, never NaN).
+#[inline(always)]
+pub(crate) fn max_abs_of(vectors: &[JointVector]) -> f64 {
+    #[inline(always)]
+    fn lanes<const W: usize>(vectors: &[JointVector]) -> f64 {
+        let mut max = [0.0_f64; W];
+        let mut sum = [0.0_f64; W];
+        for v in vectors {
+            for l in 0..W {
+                let a = v.data[l].abs();
+                max[l] = if a > max[l] { a } else { max[l] };
+                sum[l] += a;
+            }
+        }
+        if sum.iter().any(|s| s.is_nan()) {
+            f64::NAN
+        } else {
+            max.iter().fold(0.0, |m, x| m.max(*x))
+        }
+    }
+    match vectors.first().map_or(0, |v| v.len) {
+        0..=4 => lanes::<4>(vectors),
+        5..=8 => lanes::<8>(vectors),
+        _ => lanes::<MAX_JOINTS>(vectors),
+    }
+}
+
 /// A vector of `len <= MAX_JOINTS` joint values (rad for revolute, m for prismatic joints),
 /// stored inline. Dereferences to `[f64]` of length `len`.
 #[derive(Clone, Copy, PartialEq)]
@@ -90,13 +120,6 @@ impl JointVector {
         axpy_lanes(&mut self.data, k, &x.data, self.len);
     }
 
-    /// `self += k * x` in chunks of four lanes, from a full-width row (entries past `len` must
-    /// be zero).
-    #[inline(always)]
-    pub(crate) fn accumulate_slice(&mut self, k: f64, x: &[f64; MAX_JOINTS]) {
-        axpy_lanes(&mut self.data, k, x, self.len);
-    }
-
     /// All `MAX_JOINTS` lanes (entries past `len` are zero).
     #[inline(always)]
     pub(crate) fn lanes(&self) -> &[f64; MAX_JOINTS] {
@@ -118,9 +141,11 @@ impl JointVector {
         self.iter().zip(other.iter()).map(|(a, b)| a * b).sum()
     }
 
-    /// Largest absolute value (0 for an empty vector); NaN when an entry is NaN.
+    /// Largest absolute value (0 for an empty vector); NaN when an entry is NaN. Without a
+    /// branch per entry ([`max_abs_of`]).
+    #[inline]
     pub fn max_abs(&self) -> f64 {
-        self.iter().fold(0.0, |m, x| max_or_nan(m, x.abs()))
+        max_abs_of(std::slice::from_ref(self))
     }
 
     /// Euclidean norm.
@@ -201,5 +226,31 @@ mod tests {
         assert_eq!(JointVector::zeros(0).max_abs(), 0.0);
         assert_eq!(max_or_nan(-1.0, 2.0), 2.0);
         assert!(max_or_nan(f64::NAN, 1.0).is_nan() && max_or_nan(1.0, f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn max_abs_of_is_the_largest_entry_and_nan_when_an_entry_is() {
+        for n in [1, 3, 4, 5, 7, 8, 9, 12] {
+            let vectors: Vec<JointVector> = (0..5)
+                .map(|k| JointVector::from_fn(n, |i| ((k * n + i) as f64 * 0.7).sin() - 0.1))
+                .collect();
+            let plain = vectors
+                .iter()
+                .flat_map(|v| v.iter())
+                .fold(0.0, |m, x| max_or_nan(m, x.abs()));
+            assert_eq!(max_abs_of(&vectors), plain, "{n} joints");
+            for k in 0..5 {
+                let mut with_nan = vectors.clone();
+                with_nan[k][n - 1] = f64::NAN;
+                assert!(
+                    max_abs_of(&with_nan).is_nan(),
+                    "{n} joints, NaN in vector {k}"
+                );
+                let mut with_inf = vectors.clone();
+                with_inf[k][0] = f64::NEG_INFINITY;
+                assert_eq!(max_abs_of(&with_inf), f64::INFINITY, "{n} joints");
+            }
+        }
+        assert_eq!(max_abs_of(&[]), 0.0);
     }
 }

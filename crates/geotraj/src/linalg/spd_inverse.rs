@@ -12,7 +12,6 @@
 use super::cholesky::NotPositiveDefinite;
 use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
-use super::joint_vector::axpy_lanes;
 
 /// The inverse of a symmetric positive definite matrix with its conditioning.
 #[derive(Clone, Copy, Debug)]
@@ -46,6 +45,17 @@ pub fn spd_inverse_in_place(m: &mut JointMatrix) -> Result<f64, NotPositiveDefin
 /// [`crate::linalg::instruction_set`]'s kernels.
 #[inline(always)]
 fn spd_inverse_in_place_kernel(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
+    match m.dim() {
+        0..=4 => gauss_jordan_in_lanes::<4>(m),
+        5..=8 => gauss_jordan_in_lanes::<8>(m),
+        _ => gauss_jordan_in_lanes::<{ crate::linalg::MAX_JOINTS }>(m),
+    }
+}
+
+/// The elimination with each row update over the first `W >= n` lanes of the rows (entries
+/// past `n` are zero in every row and stay so).
+#[inline(always)]
+fn gauss_jordan_in_lanes<const W: usize>(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
     let n = m.dim();
     let mut diagonal = [0.0; crate::linalg::MAX_JOINTS];
     for (k, d) in diagonal.iter_mut().enumerate().take(n) {
@@ -64,15 +74,18 @@ fn spd_inverse_in_place_kernel(m: &mut JointMatrix) -> Result<f64, NotPositiveDe
         // Row k becomes (row k with a 1 at k) / p; every other row i loses a_ik of it.
         let r = 1.0 / p;
         rows[k][k] = 1.0;
-        for x in rows[k][..n].iter_mut() {
-            *x *= r;
+        let mut pivot_row = [0.0; W];
+        for (x, y) in pivot_row.iter_mut().zip(rows[k].iter_mut()) {
+            *y *= r;
+            *x = *y;
         }
-        let pivot_row = rows[k];
         for (i, row) in rows.iter_mut().enumerate() {
             if i != k {
-                let f = row[k];
+                let f = -row[k];
                 row[k] = 0.0;
-                axpy_lanes(row, -f, &pivot_row, n);
+                for l in 0..W {
+                    row[l] += f * pivot_row[l];
+                }
             }
         }
     }
