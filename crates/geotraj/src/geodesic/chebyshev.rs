@@ -35,8 +35,9 @@ pub struct ChebyshevGrid {
     /// Clenshaw-Curtis weights on `[0, 1]`.
     weights: Vec<f64>,
     /// `w_j cos(j k pi / N)` for `k = N - 1` and `k = N`, `w_0 = w_N = 1/2`, else 1: the rows
-    /// of the discrete cosine transform that give the last two coefficients.
-    tail_rows: [Vec<f64>; 2],
+    /// of the discrete cosine transform that give the last two coefficients, row-major
+    /// `2 x (N + 1)`.
+    tail_rows: Vec<f64>,
     /// The first-derivative operator of the interior problem, block-diagonalized by its
     /// eigenvectors.
     drift: Option<DriftOperator>,
@@ -226,7 +227,7 @@ impl ChebyshevGrid {
         let drift = DriftOperator::new(&interior_inverse, &interior_first, n - 1);
         Some(ChebyshevGrid {
             drift,
-            tail_rows: [row(n - 1), row(n)],
+            tail_rows: [row(n - 1), row(n)].concat(),
             degree,
             nodes,
             first,
@@ -369,11 +370,7 @@ impl ChebyshevGrid {
     fn tail_kernel(&self, values: &[JointVector]) -> f64 {
         let n = self.degree as f64;
         let mut last = [JointVector::zeros(values[0].len()); 2];
-        for (row, out) in self.tail_rows.iter().zip(&mut last) {
-            for (w, v) in row.iter().zip(values) {
-                out.accumulate(*w, v);
-            }
-        }
+        apply(&self.tail_rows, values, &mut last);
         // a_{N-1} = (2 / N) sum'' ..., a_N = (1 / N) sum'' ...
         JointVector::from_fn(values[0].len(), |i| {
             (2.0 * last[0][i]).abs() / n + last[1][i].abs() / n

@@ -55,12 +55,16 @@ impl RealSchur {
         if !scale.is_finite() {
             return None;
         }
-        let mut q = [[0.0; MAX_JOINTS]; MAX_JOINTS];
-        for (i, row) in q.iter_mut().enumerate().take(n) {
+        // `Q^T`, accumulated by rows: `Q <- Q P` is `Q^T <- P Q^T`.
+        let mut qt = [[0.0; MAX_JOINTS]; MAX_JOINTS];
+        for (i, row) in qt.iter_mut().enumerate().take(n) {
             row[i] = 1.0;
         }
-        hessenberg(&mut t, &mut q, n);
-        francis_qr(&mut t, &mut q, n)?;
+        match n {
+            0..=4 => reduce_in_lanes::<4>(&mut t, &mut qt, n)?,
+            5..=8 => reduce_in_lanes::<8>(&mut t, &mut qt, n)?,
+            _ => reduce_in_lanes::<MAX_JOINTS>(&mut t, &mut qt, n)?,
+        }
         let tiny = 1e-14 * scale;
         let t = |i: usize, j: usize| t[i][j];
         let mut blocks = [(0, 0); MAX_JOINTS];
@@ -87,7 +91,7 @@ impl RealSchur {
                 }
             }
         }
-        let q = JointMatrix::from_fn(n, |i, j| q[i][j]);
+        let q = JointMatrix::from_fn(n, |i, j| qt[j][i]);
         if !q.is_finite() || !tq.is_finite() {
             return None;
         }
@@ -224,42 +228,68 @@ fn reflector<const K: usize>(x: [f64; K]) -> Option<([f64; K], f64)> {
     Some((v, 2.0 / vv))
 }
 
-/// `A <- P A` on rows `r..r + K`, columns `cols`, and `A <- A P` on columns `r..r + K`, rows
-/// `rows`, with `Q <- Q P` (all rows): a similarity by the reflector `(v, beta)`.
+/// `m <- P m` on rows `r..r + v.len()`, over the first `W` columns, for the reflector
+/// `P = I - beta v v^T`: `s_j = beta sum_i v_i m_{r+i,j}` for every column at once, in lanes.
+/// Where the callers apply `P` from the left to fewer columns, the others are zero in those
+/// rows (below `T`'s sub-diagonal, or past `n`), so that they are left as they are, to the bit:
+/// their `s_j` is a signed zero and `+0 - (+-0) = +0`.
 #[inline(always)]
-fn reflect<const K: usize>(
-    t: &mut Square,
-    q: &mut Square,
-    n: usize,
-    r: usize,
-    (v, beta): ([f64; K], f64),
-    cols: std::ops::Range<usize>,
-    rows: std::ops::Range<usize>,
-) {
-    for j in cols {
-        let s: f64 = (0..K).map(|i| v[i] * t[r + i][j]).sum::<f64>() * beta;
-        for i in 0..K {
-            t[r + i][j] -= s * v[i];
+fn reflect_rows<const W: usize>(m: &mut Square, r: usize, v: &[f64], beta: f64) {
+    // As `Iterator::sum` of f64, from -0.
+    let mut s = [-0.0; W];
+    for (vi, row) in v.iter().zip(&m[r..]) {
+        for l in 0..W {
+            s[l] += vi * row[l];
         }
     }
+    for x in s.iter_mut() {
+        *x *= beta;
+    }
+    for (vi, row) in v.iter().zip(&mut m[r..]) {
+        for l in 0..W {
+            row[l] -= s[l] * vi;
+        }
+    }
+}
+
+/// `A <- A P` on columns `r..r + v.len()`, rows `rows` (one row at a time).
+#[inline(always)]
+fn reflect_columns(t: &mut Square, r: usize, v: &[f64], beta: f64, rows: std::ops::Range<usize>) {
+    let k = v.len();
     for row in &mut t[rows] {
-        let s: f64 = (0..K).map(|i| v[i] * row[r + i]).sum::<f64>() * beta;
-        for i in 0..K {
-            row[r + i] -= s * v[i];
-        }
-    }
-    for row in &mut q[..n] {
-        let s: f64 = (0..K).map(|i| v[i] * row[r + i]).sum::<f64>() * beta;
-        for i in 0..K {
+        let s: f64 = (0..k).map(|i| v[i] * row[r + i]).sum::<f64>() * beta;
+        for i in 0..k {
             row[r + i] -= s * v[i];
         }
     }
 }
 
-/// Reduces `t` to upper Hessenberg form by Householder similarities, accumulated into `q`
-/// (Golub and Van Loan, Algorithm 7.4.2).
+/// A similarity by the reflector `(v, beta)` on rows and columns `r..r + K`: `T <- P T` (all
+/// columns, in lanes), `T <- T P` on rows `rows`, and `Q^T <- P Q^T`.
 #[inline(always)]
-fn hessenberg(t: &mut Square, q: &mut Square, n: usize) {
+fn reflect<const W: usize, const K: usize>(
+    t: &mut Square,
+    qt: &mut Square,
+    r: usize,
+    (v, beta): ([f64; K], f64),
+    rows: std::ops::Range<usize>,
+) {
+    reflect_rows::<W>(t, r, &v, beta);
+    reflect_columns(t, r, &v, beta, rows);
+    reflect_rows::<W>(qt, r, &v, beta);
+}
+
+/// [`hessenberg`] then [`francis_qr`], with the left products in lanes of `W >= n`.
+#[inline(always)]
+fn reduce_in_lanes<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) -> Option<()> {
+    hessenberg::<W>(t, qt, n);
+    francis_qr::<W>(t, qt, n)
+}
+
+/// Reduces `t` to upper Hessenberg form by Householder similarities, accumulated into `Q^T`
+/// (`qt`; Golub and Van Loan, Algorithm 7.4.2).
+#[inline(always)]
+fn hessenberg<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) {
     for k in 0..n.saturating_sub(2) {
         let len = n - k - 1;
         let mut x = [0.0; MAX_JOINTS];
@@ -280,18 +310,10 @@ fn hessenberg(t: &mut Square, q: &mut Square, n: usize) {
         }
         let beta = 2.0 / (1.0 + tail / (v0 * v0));
         let r = k + 1;
-        for j in k..n {
-            let s: f64 = (0..len).map(|i| v[i] * t[r + i][j]).sum::<f64>() * beta;
-            for i in 0..len {
-                t[r + i][j] -= s * v[i];
-            }
-        }
-        for row in t[..n].iter_mut().chain(q[..n].iter_mut()) {
-            let s: f64 = (0..len).map(|i| v[i] * row[r + i]).sum::<f64>() * beta;
-            for i in 0..len {
-                row[r + i] -= s * v[i];
-            }
-        }
+        // Columns before k are zero in rows r.. (below the sub-diagonal).
+        reflect_rows::<W>(t, r, &v[..len], beta);
+        reflect_columns(t, r, &v[..len], beta, 0..n);
+        reflect_rows::<W>(qt, r, &v[..len], beta);
         for row in &mut t[k + 2..n] {
             row[k] = 0.0;
         }
@@ -299,11 +321,11 @@ fn hessenberg(t: &mut Square, q: &mut Square, n: usize) {
 }
 
 /// Drives the Hessenberg `t` to real Schur form by Francis double-shift QR steps with
-/// deflation (Golub and Van Loan, Algorithms 7.5.1 and 7.5.2), accumulating into `q`. `2 x 2`
+/// deflation (Golub and Van Loan, Algorithms 7.5.1 and 7.5.2), accumulating into `Q^T` (`qt`). `2 x 2`
 /// blocks are left as they converge (with real or complex eigenvalues). `None` after 60
 /// steps without a deflation.
 #[inline(always)]
-fn francis_qr(t: &mut Square, q: &mut Square, n: usize) -> Option<()> {
+fn francis_qr<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) -> Option<()> {
     let mut hi = n;
     let mut steps = 0;
     while hi > 0 {
@@ -348,8 +370,8 @@ fn francis_qr(t: &mut Square, q: &mut Square, n: usize) -> Option<()> {
         let mut z = t[l + 1][l] * t[l + 2][l + 1];
         for k in l..h - 1 {
             if let Some(refl) = reflector([x, y, z]) {
-                let first = if k > l { k - 1 } else { l };
-                reflect(t, q, n, k, refl, first..n, 0..(k + 4).min(hi));
+                // Columns before max(k - 1, l) are zero in rows k..k + 3.
+                reflect::<W, 3>(t, qt, k, refl, 0..(k + 4).min(hi));
             }
             if k > l {
                 t[k + 1][k - 1] = 0.0;
@@ -362,7 +384,7 @@ fn francis_qr(t: &mut Square, q: &mut Square, n: usize) -> Option<()> {
             }
         }
         if let Some(refl) = reflector([x, y]) {
-            reflect(t, q, n, h - 1, refl, h - 2..n, 0..hi);
+            reflect::<W, 2>(t, qt, h - 1, refl, 0..hi);
         }
         t[h][h - 2] = 0.0;
     }
