@@ -9,7 +9,7 @@
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
 use crate::linalg::complex::Complex;
-use crate::linalg::instruction_set::fastest;
+use crate::linalg::instruction_set::{fastest, runs_avx};
 use crate::linalg::real_eigen::{
     complex_pair_of_block, quasi_triangular_eigenvector, MAX_EIGENVECTOR_CONDITION,
 };
@@ -380,24 +380,58 @@ impl ChebyshevGrid {
 }
 
 /// `out_i = sum_j a_ij values_j` with `a` row-major `out.len() x values.len()`: a small
-/// matrix product, two rows at a time (each `values_j` loaded once for both) in lanes of 4,
-/// 8 or 12 as the vectors' length needs.
+/// matrix product, four or two rows at a time (each `values_j` loaded once for them) in lanes
+/// of 4, 8 or 12 as the vectors' length needs. Four rows where their sums fit in the
+/// registers: lanes of 4, and lanes of 8 with AVX (eight 256-bit registers; with SSE2 they
+/// would be sixteen of 128 bits, all there are, and spill: measured, 47k instructions more per
+/// Panda kinetic solve). Each sum runs over `j` in order, so the blocking does not change the
+/// bits.
 pub(crate) fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
-    fastest!(match values.first().map_or(0, |v| v.len()) {
-        0..=4 => apply_lanes::<4>(a, values, out),
-        5..=8 => apply_lanes::<8>(a, values, out),
-        _ => apply_lanes::<{ crate::linalg::MAX_JOINTS }>(a, values, out),
+    let len = values.first().map_or(0, |v| v.len());
+    if len > 4 && len <= 8 && runs_avx() {
+        return fastest!(apply_lanes::<8, true>(a, values, out));
+    }
+    fastest!(match len {
+        0..=4 => apply_lanes::<4, true>(a, values, out),
+        5..=8 => apply_lanes::<8, false>(a, values, out),
+        _ => apply_lanes::<{ crate::linalg::MAX_JOINTS }, false>(a, values, out),
     })
 }
 
 #[inline(always)]
-fn apply_lanes<const W: usize>(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
+fn apply_lanes<const W: usize, const FOUR_ROWS: bool>(
+    a: &[f64],
+    values: &[JointVector],
+    out: &mut [JointVector],
+) {
     let cols = values.len();
     if cols == 0 {
         return;
     }
     let len = values[0].len();
-    let mut rows = a.chunks_exact(cols).zip(out.iter_mut());
+    // Four rows at a time while there are four (with `FOUR_ROWS`), then two and one.
+    let blocked = if FOUR_ROWS { out.len() / 4 * 4 } else { 0 };
+    let (a4, a_rest) = a.split_at(blocked * cols);
+    let (out4, out_rest) = out.split_at_mut(blocked);
+    for (r, o) in a4.chunks_exact(4 * cols).zip(out4.chunks_exact_mut(4)) {
+        let (r0, r) = r.split_at(cols);
+        let (r1, r) = r.split_at(cols);
+        let (r2, r3) = r.split_at(cols);
+        let mut acc = [[0.0; W]; 4];
+        for ((((x0, x1), x2), x3), v) in r0.iter().zip(r1).zip(r2).zip(r3).zip(values) {
+            let v = v.lanes();
+            for l in 0..W {
+                acc[0][l] += x0 * v[l];
+                acc[1][l] += x1 * v[l];
+                acc[2][l] += x2 * v[l];
+                acc[3][l] += x3 * v[l];
+            }
+        }
+        for (o, acc) in o.iter_mut().zip(&acc) {
+            *o = JointVector::from_lanes(len, acc);
+        }
+    }
+    let mut rows = a_rest.chunks_exact(cols).zip(out_rest.iter_mut());
     loop {
         let Some((r0, o0)) = rows.next() else { return };
         let mut acc0 = [0.0; W];
@@ -664,7 +698,8 @@ mod tests {
     #[test]
     fn apply_is_the_matrix_product_for_every_length_and_row_count() {
         for len in 1..=crate::linalg::MAX_JOINTS {
-            for (rows, cols) in [(1, 1), (2, 3), (5, 4), (7, 7), (21, 21)] {
+            // Row counts with every remainder after blocks of four.
+            for (rows, cols) in [(1, 1), (2, 3), (4, 2), (5, 4), (6, 3), (7, 7), (21, 21)] {
                 let a: Vec<f64> = (0..rows * cols).map(|k| (k as f64 * 0.37).sin()).collect();
                 let values: Vec<JointVector> = (0..cols)
                     .map(|j| JointVector::from_fn(len, |i| ((i * 5 + j) as f64).cos()))
@@ -673,8 +708,9 @@ mod tests {
                 apply(&a, &values, &mut out);
                 for (r, o) in out.iter().enumerate() {
                     for i in 0..len {
+                        // The same sum in the same order: the same bits.
                         let expected: f64 = (0..cols).map(|j| a[r * cols + j] * values[j][i]).sum();
-                        assert!((o[i] - expected).abs() < 1e-14, "len {len}, {rows}x{cols}");
+                        assert_eq!(o[i], expected, "len {len}, {rows}x{cols}");
                     }
                 }
             }

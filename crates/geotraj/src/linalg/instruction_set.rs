@@ -79,6 +79,25 @@ pub(crate) fn run_fastest<R>(kernel: impl FnOnce() -> R) -> R {
     kernel()
 }
 
+/// Whether [`fastest!`] runs the AVX copies (for a kernel whose best blocking depends on the
+/// registers there are: AVX's 16 registers of four lanes hold twice as many values as SSE2's
+/// 16 of two).
+#[inline(always)]
+pub(crate) fn runs_avx() -> bool {
+    #[cfg(test)]
+    if BASELINE_ONLY.with(|b| b.get()) {
+        return false;
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// `kernel()`, with everything inlined into it compiled for AVX.
 ///
 /// # Safety

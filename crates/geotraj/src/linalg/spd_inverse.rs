@@ -65,7 +65,8 @@ fn gauss_jordan_in_lanes<const W: usize>(m: &mut JointMatrix) -> Result<f64, Not
     let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
     for k in 0..n {
         let p = rows[k][k];
-        if !(p > 0.0 && p.is_finite()) {
+        // Positive and finite (NaN fails both comparisons), in two comparisons.
+        if !(p > 0.0 && p < f64::INFINITY) {
             return Err(NotPositiveDefinite { pivot: k, value: p });
         }
         let scaled = p / diagonal[k];
