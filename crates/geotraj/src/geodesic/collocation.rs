@@ -285,25 +285,12 @@ impl MetricSamples {
         }
     }
 
-    /// `G^{-1}` at every node of `grid` (node values `q`), from `G` interpolated there; where
-    /// the interpolated `G` is singular by [`MetricFactor::new`]'s test (not positive
-    /// definite, or a Jacobi-scaled reciprocal condition below `threshold`), `G` is evaluated
-    /// exactly (and [`Error::SingularMetric`] returned when that is singular too).
+    /// `G^{-1}` at every node of `grid` (node values `q`), from `G` interpolated there, into
+    /// `out` (resized; its allocation is reused); where the interpolated `G` is singular by
+    /// [`MetricFactor::new`]'s test (not positive definite, or a Jacobi-scaled reciprocal
+    /// condition below `threshold`), `G` is evaluated exactly (and [`Error::SingularMetric`]
+    /// returned when that is singular too).
     fn inverse_at_nodes(
-        &self,
-        robot: &Robot,
-        metric: &Metric,
-        threshold: f64,
-        grid: &ChebyshevGrid,
-        q: &[JointVector],
-    ) -> Result<Vec<JointMatrix>, Error> {
-        let mut out = Vec::new();
-        self.inverse_at_nodes_into(robot, metric, threshold, grid, q, &mut out)?;
-        Ok(out)
-    }
-
-    /// [`MetricSamples::inverse_at_nodes`] into `out` (resized; its allocation is reused).
-    fn inverse_at_nodes_into(
         &self,
         robot: &Robot,
         metric: &Metric,
@@ -448,7 +435,8 @@ impl<'a> Stage<'a> {
         q: Vec<JointVector>,
     ) -> Result<Stage<'a>, Error> {
         let samples = MetricSamples::along(robot, metric, grid, &q, None);
-        let inverse = samples.inverse_at_nodes(robot, metric, threshold, grid, &q)?;
+        let mut inverse = Vec::new();
+        samples.inverse_at_nodes(robot, metric, threshold, grid, &q, &mut inverse)?;
         let n = grid.degree();
         // Room for the next degree too, which is at most twice this one.
         let mut vectors = NodeVectors::with_capacity(2 * n + 1);
@@ -576,7 +564,7 @@ impl<'a> Stage<'a> {
                 Some(&self.samples),
             );
             self.evaluations += self.samples.evaluations - before;
-            self.samples.inverse_at_nodes_into(
+            self.samples.inverse_at_nodes(
                 self.robot,
                 self.metric,
                 self.threshold,
