@@ -142,7 +142,8 @@ impl JointVector {
     }
 
     /// Largest absolute value (0 for an empty vector); NaN when an entry is NaN. Without a
-    /// branch per entry ([`max_abs_of`]).
+    /// branch per entry: a running maximum and a running sum of `|x|` in lanes, the sum NaN
+    /// exactly when an entry is.
     #[inline]
     pub fn max_abs(&self) -> f64 {
         max_abs_of(std::slice::from_ref(self))
