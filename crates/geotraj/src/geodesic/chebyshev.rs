@@ -405,6 +405,7 @@ fn apply_lanes<const W: usize, const FOUR_ROWS: bool>(
     out: &mut [JointVector],
 ) {
     let cols = values.len();
+    debug_assert_eq!(a.len(), out.len() * cols, "apply: a row of `a` per output");
     if cols == 0 {
         return;
     }
@@ -708,9 +709,14 @@ mod tests {
                 apply(&a, &values, &mut out);
                 for (r, o) in out.iter().enumerate() {
                     for i in 0..len {
-                        // The same sum in the same order: the same bits.
-                        let expected: f64 = (0..cols).map(|j| a[r * cols + j] * values[j][i]).sum();
-                        assert_eq!(o[i], expected, "len {len}, {rows}x{cols}");
+                        // The same sum in the same order, from +0: the same bits.
+                        let expected =
+                            (0..cols).fold(0.0, |s, j| s + a[r * cols + j] * values[j][i]);
+                        assert_eq!(
+                            o[i].to_bits(),
+                            expected.to_bits(),
+                            "len {len}, {rows}x{cols}"
+                        );
                     }
                 }
             }

@@ -116,7 +116,7 @@ impl JointMatrix {
         self.transpose_mul_vector_scaled(1.0, x)
     }
 
-    /// `k self^T x`: [`JointMatrix::transpose_mul_vector`] with each lane multiplied by `k`
+    /// `k self^T x`: [`JointMatrix::transpose_mul_vector`] with each entry multiplied by `k`
     /// at the end (for `k = -1` the same bits, negated).
     #[inline(always)]
     pub fn transpose_mul_vector_scaled(&self, k: f64, x: &JointVector) -> JointVector {
@@ -128,10 +128,9 @@ impl JointMatrix {
                     acc[l] += xi * row[l];
                 }
             }
-            for a in acc.iter_mut() {
-                *a *= k;
-            }
-            JointVector::from_lanes(m.n, &acc)
+            // The first `n` lanes only: a NaN or an infinity in `x` makes `x_i * 0` NaN in
+            // the others, and the storage past `n` must stay zero.
+            JointVector::from_fn(m.n, |i| acc[i] * k)
         }
         debug_assert_eq!(self.n, x.len());
         match self.n {
@@ -202,6 +201,28 @@ mod tests {
         JointMatrix::from_fn(n, |i, j| {
             (1 + i * n + j) as f64 * if (i + j) % 2 == 0 { 1.0 } else { -0.5 }
         })
+    }
+
+    #[test]
+    fn the_scaled_product_is_the_product_scaled_to_the_bit_with_zero_padding() {
+        for n in [1, 3, 4, 5, 7, 8, 9, 12] {
+            let a = sample(n);
+            let x = JointVector::from_fn(n, |i| 0.3 * i as f64 - 0.7);
+            let bits = |v: &JointVector| v.lanes().map(f64::to_bits);
+            let got = a.transpose_mul_vector_scaled(-1.0, &x);
+            assert_eq!(
+                bits(&got),
+                bits(&a.transpose_mul_vector(&x).scaled(-1.0)),
+                "n = {n}"
+            );
+            // A non-finite x puts NaN in its own entries only.
+            for bad in [f64::NAN, f64::INFINITY] {
+                let mut y = x;
+                y[n - 1] = bad;
+                let got = a.transpose_mul_vector_scaled(-1.0, &y);
+                assert!(got.lanes()[n..].iter().all(|v| v.to_bits() == 0), "n = {n}");
+            }
+        }
     }
 
     #[test]

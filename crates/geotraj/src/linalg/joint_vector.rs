@@ -61,7 +61,12 @@ pub(crate) fn max_abs_of(vectors: &[JointVector]) -> f64 {
             max.iter().fold(0.0, |m, x| m.max(*x))
         }
     }
-    match vectors.first().map_or(0, |v| v.len) {
+    let len = vectors.first().map_or(0, |v| v.len);
+    debug_assert!(
+        vectors.iter().all(|v| v.len == len),
+        "max_abs_of: one length"
+    );
+    match len {
         0..=4 => lanes::<4>(vectors),
         5..=8 => lanes::<8>(vectors),
         _ => lanes::<MAX_JOINTS>(vectors),

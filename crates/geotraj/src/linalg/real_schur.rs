@@ -298,6 +298,11 @@ fn hessenberg<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) {
         }
         let tail: f64 = x[1..len].iter().map(|v| v * v).sum();
         if tail == 0.0 {
+            // Already reduced (or entries whose squares underflow): made exact zeros, which
+            // the left products in lanes leave as they are.
+            for row in &mut t[k + 2..n] {
+                row[k] = 0.0;
+            }
             continue;
         }
         let norm = (x[0] * x[0] + tail).sqrt();

@@ -74,6 +74,11 @@ fn gauss_jordan_in_lanes<const W: usize>(m: &mut JointMatrix) -> Result<f64, Not
         hi = hi.max(scaled);
         // Row k becomes (row k with a 1 at k) / p; every other row i loses a_ik of it.
         let r = 1.0 / p;
+        if r == f64::INFINITY {
+            // A subnormal pivot: numerically singular (and `0 * inf` would put NaN in the
+            // lanes past `n`).
+            return Err(NotPositiveDefinite { pivot: k, value: p });
+        }
         rows[k][k] = 1.0;
         let mut pivot_row = [0.0; W];
         for (x, y) in pivot_row.iter_mut().zip(rows[k].iter_mut()) {
