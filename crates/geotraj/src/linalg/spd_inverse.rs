@@ -25,7 +25,8 @@ pub struct SpdInverse {
 }
 
 /// `A^{-1}` for a symmetric positive definite `a`; fails with the step whose pivot is not
-/// positive and finite (then `a` is not positive definite, or numerically singular).
+/// positive and finite, or so small that its reciprocal overflows (then `a` is not positive
+/// definite, or numerically singular).
 pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
     let mut inverse = *a;
     let reciprocal_condition = spd_inverse_in_place(&mut inverse)?;
