@@ -67,6 +67,17 @@ pub enum CliError {
         /// What to do.
         hint: &'static str,
     },
+    /// A computed output that is not finite although every input was: the inputs (or the
+    /// model's numbers) are too large for double precision.
+    #[error("{quantity} is not finite at {place}: {cause}")]
+    Overflow {
+        /// What overflowed, as printed ("C(q, qd) qd", "M(q)", "the tool position").
+        quantity: &'static str,
+        /// The first entry that is not finite ("joint 1 (panda_joint1)", "entry (1, 2)").
+        place: String,
+        /// Which inputs are too large, with their magnitudes.
+        cause: String,
+    },
     /// Writing a plot failed.
     #[error("plot: {0}")]
     Plot(String),

@@ -185,10 +185,14 @@ enum Command {
         /// endpoints, accurate to the integration tolerance).
         #[arg(long, default_value = "auto")]
         method: String,
-        /// Metric: pose, joint, pose+joint, or weighted sums such as pose+0.01*joint
-        /// [default: pose for robots with up to 6 joints, pose+joint for more, where the pose
-        /// metric alone is singular; see docs/redundancy.md].
-        #[arg(long)]
+        /// Metric: a sum TERM[+TERM...], TERM = NAME or WEIGHT*NAME (positive weight, each
+        /// name once). Names: pose (tool pose, positions in units of --length-scale), joint
+        /// (identity in joint space; default weight --lambda), kinetic (kinetic energy
+        /// qd^T M(q) qd; needs every moving link's inertial). E.g. pose, kinetic, pose+joint,
+        /// pose+0.01*joint, pose+1e-3*kinetic [default: pose for robots with up to 6 joints,
+        /// pose+joint for more, where the pose metric alone is singular; see
+        /// docs/redundancy.md].
+        #[arg(long, allow_hyphen_values = true)]
         metric: Option<String>,
         /// Default weight of the joint term in a sum (with L = 1 mm it keeps the tool within
         /// about 1e-7 m of the line and bounds joint speeds at singularities).
@@ -242,8 +246,9 @@ enum Command {
         /// Sample rate (Hz).
         #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
         rate: f64,
-        /// Metric of the geodesic and of every method's length.
-        #[arg(long, default_value = "pose")]
+        /// Metric of the geodesic and of every method's length: TERM[+TERM...], TERM = NAME or
+        /// WEIGHT*NAME, names pose, joint, kinetic (as for `plan --metric`).
+        #[arg(long, default_value = "pose", allow_hyphen_values = true)]
         metric: String,
         /// Weight of the joint term (in sums, and to regularize pose goals).
         #[arg(long, default_value_t = 1e-3)]

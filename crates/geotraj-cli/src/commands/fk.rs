@@ -1,5 +1,6 @@
 //! `geotraj fk`: the tool pose at a configuration.
 
+use crate::commands::dynamics::largest_prismatic;
 use crate::error::CliError;
 use geotraj::kinematics::forward_kinematics;
 use geotraj::Robot;
@@ -11,6 +12,21 @@ pub fn run(robot: &Robot, q: &[f64], json: bool) -> Result<String, CliError> {
     let pose = forward_kinematics(robot, &q);
     let p = pose.translation.vector;
     let r = pose.rotation.matrix();
+    // A prismatic joint (or a model dimension) near the largest double can overflow the sum
+    // of the translations; print no inf or NaN (JSON null).
+    if let Some(i) = p.iter().position(|v| !v.is_finite()) {
+        return Err(CliError::Overflow {
+            quantity: "the tool position",
+            place: ["x", "y", "z"][i].to_string(),
+            cause: match largest_prismatic(robot, &q) {
+                Some(x) => format!(
+                    "the joint positions or the robot's dimensions are too large (largest |q| \
+                     of a prismatic joint = {x:e} m)"
+                ),
+                None => "the robot's dimensions are too large".to_string(),
+            },
+        });
+    }
     if json {
         let value = serde_json::json!({
             "position": [p.x, p.y, p.z],
