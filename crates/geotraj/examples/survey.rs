@@ -2,7 +2,10 @@
 //! inside the limits) for each URDF of `../shared/robots/`: how many fall back from collocation
 //! to shooting, and the mean evaluations, iterations and final degree of the rest.
 //!
-//! `cargo run --release -p geotraj --example survey` (`VERBOSE=1` prints every move).
+//! With `-- far`, each goal is drawn independently of its start inside the same limits (moves
+//! of up to about 5 rad per joint), not within 1 rad of it.
+//!
+//! `cargo run --release -p geotraj --example survey [-- far]` (`VERBOSE=1` prints every move).
 
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, SolvedBy};
 use geotraj::metric::Metric;
@@ -20,6 +23,7 @@ fn main() {
         ("kuka_iiwa.urdf", "lbr_iiwa_link_7"),
     ];
     let verbose = std::env::var_os("VERBOSE").is_some();
+    let far = std::env::args().nth(1).as_deref() == Some("far");
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/robots/");
     for (file, tip) in arms {
         let robot = match std::fs::read_to_string(format!("{dir}{file}"))
@@ -36,8 +40,8 @@ fn main() {
         let (mut solved, mut fallbacks) = (0, 0);
         let (mut evaluations, mut iterations, mut degrees) = (0, 0, 0);
         let start = std::time::Instant::now();
-        for _ in 0..MOVES {
-            let q0: Vec<f64> = robot
+        let inside = |robot: &geotraj::robot::Robot, rng: &mut StdRng| -> Vec<f64> {
+            robot
                 .joints()
                 .iter()
                 .map(|j| {
@@ -45,15 +49,21 @@ fn main() {
                     let margin = 0.15 * (hi - lo);
                     rng.random_range(lo + margin..hi - margin)
                 })
-                .collect();
-            let q1: Vec<f64> = q0
-                .iter()
-                .zip(robot.joints())
-                .map(|(x, j)| {
-                    (x + rng.random_range(-1.0..1.0))
-                        .clamp(j.limits.lower + 0.01, j.limits.upper - 0.01)
-                })
-                .collect();
+                .collect()
+        };
+        for _ in 0..MOVES {
+            let q0 = inside(&robot, &mut rng);
+            let q1: Vec<f64> = if far {
+                inside(&robot, &mut rng)
+            } else {
+                q0.iter()
+                    .zip(robot.joints())
+                    .map(|(x, j)| {
+                        (x + rng.random_range(-1.0..1.0))
+                            .clamp(j.limits.lower + 0.01, j.limits.upper - 0.01)
+                    })
+                    .collect()
+            };
             let options = BoundaryValueOptions::default();
             match solve_geodesic(&robot, &Metric::kinetic(), &q0, &q1, &options) {
                 Ok(g) => {

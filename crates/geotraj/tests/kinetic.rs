@@ -3,7 +3,8 @@
 
 use geotraj::dynamics::inverse_dynamics;
 use geotraj::geodesic::{
-    joint_line_length, path_length, solve_geodesic, BoundaryValueOptions, Guards,
+    joint_line_length, path_length, solve_by_collocation, solve_geodesic, BoundaryValueOptions,
+    CollocationOptions, Guards,
 };
 use geotraj::metric::{
     christoffel_symbols, geodesic_terms, metric_tensor, JointMetric, Metric, MetricTerm,
@@ -11,6 +12,7 @@ use geotraj::metric::{
 use geotraj::robot::builtin::rs06l;
 use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::trajectory::{sample_trajectory, SamplingOptions};
+use geotraj::JointVector;
 use geotraj::{Error, Robot};
 use nalgebra::Vector3;
 use rand::rngs::StdRng;
@@ -54,52 +56,146 @@ fn random_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
     (q0, q1)
 }
 
+/// Two independent random configurations well inside the limits: moves of up to about 5 rad
+/// per joint.
+fn random_far_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
+    let inside = |rng: &mut StdRng, robot: &Robot| -> Vec<f64> {
+        robot
+            .joints()
+            .iter()
+            .map(|j| {
+                let (lo, hi) = (j.limits.lower.max(-3.0), j.limits.upper.min(3.0));
+                let margin = 0.15 * (hi - lo);
+                rng.random_range(lo + margin..hi - margin)
+            })
+            .collect()
+    };
+    let q0 = inside(rng, robot);
+    (q0, inside(rng, robot))
+}
+
+/// The bound on inverse dynamics without gravity along a sampled kinetic geodesic.
+#[derive(Clone, Copy)]
+enum TorqueBound {
+    /// At most this many N m.
+    Absolute(f64),
+    /// At most this fraction of the largest inertial torque `|M(q) qdd|` along the path.
+    RelativeToInertial(f64),
+}
+
+/// Solves the kinetic geodesic from `q0` to `q1` and checks, at 401 samples of a 2 s
+/// traversal: that it reaches the goal, `qd^T M qd` constant to 1e-10 relative, zero torque by
+/// inverse dynamics without gravity within `torque`; and that it is no longer than the joint
+/// line in the kinetic metric.
+fn check_kinetic_geodesic(robot: &Robot, q0: &[f64], q1: &[f64], torque: TorqueBound, what: &str) {
+    let metric = Metric::kinetic();
+    let g = solve_geodesic(robot, &metric, q0, q1, &BoundaryValueOptions::default())
+        .unwrap_or_else(|e| panic!("{what}: {e}"));
+    assert!(g.report.residual <= 1e-10, "{what}: {:?}", g.report);
+    let traj = sample_trajectory(
+        robot,
+        &metric,
+        &g,
+        &SamplingOptions::uniform(2.0, 200.0),
+        &Guards::default(),
+    )
+    .unwrap();
+    let last = traj.samples.last().unwrap();
+    let reached = last
+        .q
+        .iter()
+        .zip(q1)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        reached <= 1e-10,
+        "{what}: ends {reached:e} rad from the goal"
+    );
+    let energy = |s: &geotraj::trajectory::TrajectorySample| {
+        metric_tensor(robot, &metric, &s.q).quadratic_form(&s.qd, &s.qd)
+    };
+    let e0 = energy(&traj.samples[0]);
+    let (mut largest_torque, mut inertial) = (0.0_f64, 0.0_f64);
+    for s in &traj.samples {
+        let rel = (energy(s) - e0).abs() / e0;
+        assert!(
+            rel < 1e-10,
+            "{what}: qd^T M qd drifts by {rel:e} at t = {} ({:?})",
+            s.t,
+            g.report
+        );
+        let tau = inverse_dynamics(robot, &s.q, &s.qd, &s.qdd, Vector3::zeros()).unwrap();
+        largest_torque = largest_torque.max(tau.max_abs());
+        let m = metric_tensor(robot, &metric, &s.q);
+        inertial = inertial.max(m.mul_vector(&s.qdd).max_abs());
+    }
+    let bound = match torque {
+        TorqueBound::Absolute(b) => b,
+        TorqueBound::RelativeToInertial(f) => f * inertial,
+    };
+    assert!(
+        largest_torque < bound,
+        "{what}: torque {largest_torque:e} N m (bound {bound:e}; largest |M qdd| {inertial:e} \
+         N m; {:?})",
+        g.report
+    );
+    let (length, _) = path_length(robot, &metric, &g.path);
+    let line = joint_line_length(robot, &metric, q0, q1, 64);
+    assert!(
+        length <= line * (1.0 + 1e-12),
+        "{what}: geodesic {length} longer than the joint line {line}"
+    );
+}
+
 #[test]
 fn kinetic_geodesics_conserve_energy_need_no_torque_and_beat_the_joint_line() {
     let mut rng = StdRng::seed_from_u64(5);
-    let metric = Metric::kinetic();
     for robot in arms() {
         for k in 0..4 {
             let (q0, q1) = random_move(&robot, &mut rng);
             let what = format!("{} move {k}", robot.name());
-            let g = solve_geodesic(&robot, &metric, &q0, &q1, &BoundaryValueOptions::default())
-                .unwrap_or_else(|e| panic!("{what}: {e}"));
-            assert!(g.report.residual <= 1e-10, "{what}: {:?}", g.report);
-            let traj = sample_trajectory(
-                &robot,
-                &metric,
-                &g,
-                &SamplingOptions::uniform(2.0, 200.0),
-                &Guards::default(),
-            )
-            .unwrap();
-            let energy = |s: &geotraj::trajectory::TrajectorySample| {
-                metric_tensor(&robot, &metric, &s.q).quadratic_form(&s.qd, &s.qd)
-            };
-            let e0 = energy(&traj.samples[0]);
-            for s in &traj.samples {
-                let rel = (energy(s) - e0).abs() / e0;
-                assert!(
-                    rel < 1e-10,
-                    "{what}: qd^T M qd drifts by {rel:e} at t = {}",
-                    s.t
-                );
-                let tau = inverse_dynamics(&robot, &s.q, &s.qd, &s.qdd, Vector3::zeros()).unwrap();
-                assert!(
-                    tau.max_abs() < 1e-9,
-                    "{what}: torque {:e} N m at t = {}",
-                    tau.max_abs(),
-                    s.t
-                );
-            }
-            let (length, _) = path_length(&robot, &metric, &g.path);
-            let line = joint_line_length(&robot, &metric, &q0, &q1, 64);
-            assert!(
-                length <= line * (1.0 + 1e-12),
-                "{what}: geodesic {length} longer than the joint line {line}"
-            );
+            check_kinetic_geodesic(&robot, &q0, &q1, TorqueBound::Absolute(1e-9), &what);
         }
     }
+}
+
+/// The torque bound on long moves. Their inertial torques `M qdd` reach 46 N m (0.45 N m on
+/// the moves of the test above), and the sampled `qdd` (septic Hermite interpolation between
+/// exact points, `trajectory`) carries about 1e-10 to 2.4e-9 of them as error, as it does on
+/// the shorter moves (measured; up to 9e-9 N m on the KR16).
+const FAR_TORQUE: TorqueBound = TorqueBound::RelativeToInertial(1e-8);
+
+#[test]
+fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
+    // Long moves (up to about 5 rad per joint), on which the collocation from the joint line
+    // does not contract for about a third of the pairs: they are solved by Newton collocation
+    // with continuation in the goal, and by shooting from its start where one polynomial of
+    // degree 64 does not resolve the geodesic.
+    let mut rng = StdRng::seed_from_u64(17);
+    let mut beyond_direct = 0;
+    for robot in arms() {
+        for k in 0..6 {
+            let (q0, q1) = random_far_move(&robot, &mut rng);
+            let what = format!("{} far move {k}", robot.name());
+            check_kinetic_geodesic(&robot, &q0, &q1, FAR_TORQUE, &what);
+            let direct = solve_by_collocation(
+                &robot,
+                &Metric::kinetic(),
+                &JointVector::from_slice(&q0).unwrap(),
+                &JointVector::from_slice(&q1).unwrap(),
+                &CollocationOptions::default(),
+                f64::INFINITY,
+            );
+            if direct.is_err() {
+                beyond_direct += 1;
+            }
+        }
+    }
+    // The test must exercise the long-move path, not only moves the direct solve handles.
+    assert!(
+        beyond_direct >= 4,
+        "only {beyond_direct} of 24 far moves were beyond the direct collocation"
+    );
 }
 
 #[test]

@@ -2,6 +2,7 @@
 //! shooting ([`super::shooting`]) or Chebyshev collocation ([`super::collocation`]).
 
 use super::collocation::{solve_by_collocation, CollocationOptions, CollocationSolution};
+use super::continuation::{continue_to_goal, Continued};
 use super::integrator::Integrator;
 use super::path::GeodesicPath;
 use super::shooting::shoot_with_newton;
@@ -164,6 +165,9 @@ pub fn solve_geodesic(
         "positive and finite",
         options.tolerance,
     )?;
+    // Where the collocation with continuation solved the goal but could not resolve it in one
+    // polynomial, its initial velocity is shooting's start.
+    let mut shooting_start = None;
     let collocation_failure = match choose_method(metric, options) {
         BoundaryValueMethod::Shooting | BoundaryValueMethod::Auto => None,
         BoundaryValueMethod::Collocation => {
@@ -173,7 +177,31 @@ pub fn solve_geodesic(
                 options.collocation.tolerance,
             )?;
             let speed_limit = options.guards.runaway_factor * q1.sub(&q0).max_abs().max(1e-3);
-            match solve_by_collocation(robot, metric, &q0, &q1, &options.collocation, speed_limit) {
+            let collocation = &options.collocation;
+            let solved =
+                match solve_by_collocation(robot, metric, &q0, &q1, collocation, speed_limit) {
+                    Err(Error::CollocationNoConvergence { .. }) => {
+                        let acceptable = options.tolerance;
+                        match continue_to_goal(
+                            robot,
+                            metric,
+                            &q0,
+                            &q1,
+                            collocation,
+                            acceptable,
+                            speed_limit,
+                        ) {
+                            Ok(Continued::Resolved(c)) => Ok(c),
+                            Ok(Continued::Unresolved { solution, error }) => {
+                                shooting_start = Some(solution.v[0]);
+                                Err(error)
+                            }
+                            Err(e) => Err(e),
+                        }
+                    }
+                    other => other,
+                };
+            match solved {
                 Ok(c) => return Ok(collocated(c, q1)),
                 Err(e) if options.method == BoundaryValueMethod::Collocation => {
                     return Err(match e {
@@ -187,22 +215,54 @@ pub fn solve_geodesic(
             }
         }
     };
+    let shooting_options = match shooting_start {
+        Some(v0) if options.initial_guess == InitialGuess::ClosedForm => BoundaryValueOptions {
+            initial_guess: InitialGuess::Given(v0),
+            ..*options
+        },
+        _ => *options,
+    };
+    let options = &shooting_options;
     let mut line_failure = None;
-    let shot =
-        shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure).map(|mut g| {
+    match shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure) {
+        Ok(mut g) => {
             g.report.collocation_failure = collocation_failure;
-            g
-        });
-    match shot {
-        Ok(g) => Ok(g),
+            Ok(g)
+        }
         Err(
             e
             @ (Error::Runaway { .. } | Error::SingularMetric { .. } | Error::NoConvergence { .. }),
-        ) => Err(match line_failure {
-            Some(located @ Error::Singularity { .. }) => located,
-            _ => locate_singularity(robot, metric, e, false),
-        }),
+        ) => {
+            let e = match line_failure {
+                Some(located @ Error::Singularity { .. }) => located,
+                _ => locate_singularity(robot, metric, e, false),
+            };
+            Err(with_collocation_failure(e, collocation_failure))
+        }
         Err(e) => Err(e),
+    }
+}
+
+/// Shooting's non-convergence, with the collocation failure that made shooting the fallback
+/// appended to its detail (so that the error says both methods were tried, and why each
+/// stopped); any other error as it is.
+fn with_collocation_failure(e: Error, collocation_failure: Option<Error>) -> Error {
+    match (e, collocation_failure) {
+        (
+            Error::NoConvergence {
+                iterations,
+                residual,
+                tolerance,
+                detail,
+            },
+            Some(first),
+        ) => Error::NoConvergence {
+            iterations,
+            residual,
+            tolerance,
+            detail: format!("{detail}; shooting was the fallback after this: {first}"),
+        },
+        (e, _) => e,
     }
 }
 

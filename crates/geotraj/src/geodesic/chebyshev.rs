@@ -269,6 +269,17 @@ impl ChebyshevGrid {
         &self.weights
     }
 
+    /// The first-derivative matrix `D` at the nodes, row-major `(N + 1) x (N + 1)`: row `i` gives
+    /// the derivative at node `i` of the interpolant through the node values.
+    pub fn first_derivative_matrix(&self) -> &[f64] {
+        &self.first
+    }
+
+    /// The second-derivative matrix `D^2` at the nodes, row-major `(N + 1) x (N + 1)`.
+    pub fn second_derivative_matrix(&self) -> &[f64] {
+        &self.second
+    }
+
     /// The first derivative at every node of the interpolant through `values`.
     pub fn differentiate(&self, values: &[JointVector], out: &mut [JointVector]) {
         apply(&self.first, values, out);

@@ -706,7 +706,7 @@ impl<'a> Stage<'a> {
 }
 
 /// The grid of `degree`, as an error when it cannot be built.
-fn grid_of(degree: usize, tolerance: f64) -> Result<&'static ChebyshevGrid, Error> {
+pub(super) fn grid_of(degree: usize, tolerance: f64) -> Result<&'static ChebyshevGrid, Error> {
     ChebyshevGrid::cached(degree).ok_or_else(|| Error::CollocationNoConvergence {
         iterations: 0,
         correction: f64::INFINITY,
@@ -718,7 +718,13 @@ fn grid_of(degree: usize, tolerance: f64) -> Result<&'static ChebyshevGrid, Erro
 /// The degree whose last coefficients should fall below `tolerance / 10`, from the geometric
 /// decay of the coefficients at `degree` (the tail `tail` at `degree` and `half_tail` at
 /// `degree / 2`); between `degree + 4` and `max`.
-fn next_degree(degree: usize, tail: f64, half_tail: f64, tolerance: f64, max: usize) -> usize {
+pub(super) fn next_degree(
+    degree: usize,
+    tail: f64,
+    half_tail: f64,
+    tolerance: f64,
+    max: usize,
+) -> usize {
     let low = degree + 4;
     let guess = if tail > 0.0 && half_tail > tail {
         let rate = (half_tail / tail).ln() / (degree - degree / 2) as f64;
@@ -735,7 +741,7 @@ fn next_degree(degree: usize, tail: f64, half_tail: f64, tolerance: f64, max: us
 }
 
 /// The tail of the interpolant through `q` (on `grid`) re-sampled at half the degree.
-fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
+pub(super) fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
     let half = grid.degree() / 2;
     match ChebyshevGrid::cached(half) {
         Some(h) => {
@@ -763,15 +769,30 @@ pub fn solve_by_collocation(
     options: &CollocationOptions,
     speed_limit: f64,
 ) -> Result<CollocationSolution, Error> {
-    let tol = options.tolerance;
-    let mut degree = START_DEGREE.min(options.max_degree.max(2));
-    let grid = grid_of(degree, tol)?;
+    let degree = START_DEGREE.min(options.max_degree.max(2));
+    let grid = grid_of(degree, options.tolerance)?;
     // Start on the joint-space line.
     let q: Vec<JointVector> = grid
         .nodes()
         .iter()
         .map(|&s| JointVector::from_fn(q0.len(), |i| q0[i] + s * (q1[i] - q0[i])))
         .collect();
+    collocate_from(robot, metric, grid, q, options, speed_limit)
+}
+
+/// The collocation solve from the node values `q` on `grid` (whose first and last values are
+/// the ends, kept exactly), as [`solve_by_collocation`] runs it from the joint line.
+pub(crate) fn collocate_from(
+    robot: &Robot,
+    metric: &Metric,
+    grid: &'static ChebyshevGrid,
+    q: Vec<JointVector>,
+    options: &CollocationOptions,
+    speed_limit: f64,
+) -> Result<CollocationSolution, Error> {
+    let tol = options.tolerance;
+    let mut degree = grid.degree();
+    let (q0, q1) = (q[0], q[degree]);
     let mut stage = Stage::first(robot, metric, options.singular_threshold, grid, q)?;
     let mut iterations = 0;
     let mut evaluations = 0;
@@ -829,8 +850,8 @@ pub fn solve_by_collocation(
             .map(|&s| stage.grid.interpolate(&stage.q, s))
             .collect();
         // Keep the ends exact.
-        q[0] = *q0;
-        q[degree] = *q1;
+        q[0] = q0;
+        q[degree] = q1;
         stage = stage.refine(grid, q);
         grace = 1;
     }

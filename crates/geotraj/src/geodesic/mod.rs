@@ -8,6 +8,8 @@
 mod boundary_value;
 mod chebyshev;
 mod collocation;
+mod collocation_newton;
+mod continuation;
 mod dopri5;
 mod frozen_linearization;
 mod initial_guess;
@@ -27,6 +29,7 @@ pub use boundary_value::{
 };
 pub use chebyshev::ChebyshevGrid;
 pub use collocation::{solve_by_collocation, CollocationOptions, CollocationSolution};
+pub use continuation::solve_by_continuation;
 pub use dopri5::Dopri5Options;
 pub use initial_guess::{closed_form_initial_velocity, joint_line_velocity};
 pub use integrator::{integrate, integrate_on_grid, Integration, Integrator};
