@@ -65,6 +65,10 @@ pub fn plan_summary(f: &PlanFacts) -> String {
             None => "joint-line start".to_string(),
         },
         GuessUsed::Given => "given start".to_string(),
+        GuessUsed::Collocation => {
+            "the initial velocity of a collocation polynomial that did not resolve this long move"
+                .to_string()
+        }
     };
     let mut s = String::new();
     let _ = writeln!(

@@ -4,7 +4,7 @@
 use geotraj::dynamics::inverse_dynamics;
 use geotraj::geodesic::{
     joint_line_length, path_length, solve_by_collocation, solve_geodesic, BoundaryValueOptions,
-    CollocationOptions, Guards,
+    CollocationOptions, Guards, GuessUsed, SolveReport, SolvedBy,
 };
 use geotraj::metric::{
     christoffel_symbols, geodesic_terms, metric_tensor, JointMetric, Metric, MetricTerm,
@@ -87,7 +87,13 @@ enum TorqueBound {
 /// traversal: that it reaches the goal, `qd^T M qd` constant to 1e-10 relative, zero torque by
 /// inverse dynamics without gravity within `torque`; and that it is no longer than the joint
 /// line in the kinetic metric.
-fn check_kinetic_geodesic(robot: &Robot, q0: &[f64], q1: &[f64], torque: TorqueBound, what: &str) {
+fn check_kinetic_geodesic(
+    robot: &Robot,
+    q0: &[f64],
+    q1: &[f64],
+    torque: TorqueBound,
+    what: &str,
+) -> SolveReport {
     let metric = Metric::kinetic();
     let g = solve_geodesic(robot, &metric, q0, q1, &BoundaryValueOptions::default())
         .unwrap_or_else(|e| panic!("{what}: {e}"));
@@ -145,6 +151,7 @@ fn check_kinetic_geodesic(robot: &Robot, q0: &[f64], q1: &[f64], torque: TorqueB
         length <= line * (1.0 + 1e-12),
         "{what}: geodesic {length} longer than the joint line {line}"
     );
+    g.report
 }
 
 #[test]
@@ -172,29 +179,40 @@ fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
     // with continuation in the goal, and by shooting from its start where one polynomial of
     // degree 64 does not resolve the geodesic.
     let mut rng = StdRng::seed_from_u64(17);
-    let mut beyond_direct = 0;
+    let (mut by_continuation, mut by_seeded_shooting) = (0, 0);
     for robot in arms() {
         for k in 0..6 {
             let (q0, q1) = random_far_move(&robot, &mut rng);
             let what = format!("{} far move {k}", robot.name());
-            check_kinetic_geodesic(&robot, &q0, &q1, FAR_TORQUE, &what);
+            let report = check_kinetic_geodesic(&robot, &q0, &q1, FAR_TORQUE, &what);
+            // The direct collocation with `solve_geodesic`'s own runaway guard.
+            let (a, b) = (
+                JointVector::from_slice(&q0).unwrap(),
+                JointVector::from_slice(&q1).unwrap(),
+            );
+            let speed_limit = Guards::default().runaway_factor * b.sub(&a).max_abs().max(1e-3);
             let direct = solve_by_collocation(
                 &robot,
                 &Metric::kinetic(),
-                &JointVector::from_slice(&q0).unwrap(),
-                &JointVector::from_slice(&q1).unwrap(),
+                &a,
+                &b,
                 &CollocationOptions::default(),
-                f64::INFINITY,
+                speed_limit,
             );
-            if direct.is_err() {
-                beyond_direct += 1;
+            match report.method {
+                SolvedBy::Collocation { .. } if direct.is_err() => by_continuation += 1,
+                SolvedBy::Shooting if report.guess == GuessUsed::Collocation => {
+                    by_seeded_shooting += 1
+                }
+                _ => {}
             }
         }
     }
-    // The test must exercise the long-move path, not only moves the direct solve handles.
+    // The test must exercise both long-move paths, not only moves the direct solve handles.
     assert!(
-        beyond_direct >= 4,
-        "only {beyond_direct} of 24 far moves were beyond the direct collocation"
+        by_continuation >= 2 && by_seeded_shooting >= 2,
+        "of 24 far moves, {by_continuation} were solved by the continuation and \
+         {by_seeded_shooting} by shooting from its start"
     );
 }
 

@@ -83,6 +83,9 @@ pub enum GuessUsed {
     JointLine,
     /// The caller's.
     Given,
+    /// The initial velocity of a collocation polynomial that solved the collocation equations
+    /// but did not resolve the geodesic (a long move: see `geodesic::continuation`).
+    Collocation,
 }
 
 /// How the solve went.
@@ -215,16 +218,35 @@ pub fn solve_geodesic(
             }
         }
     };
-    let shooting_options = match shooting_start {
-        Some(v0) if options.initial_guess == InitialGuess::ClosedForm => BoundaryValueOptions {
-            initial_guess: InitialGuess::Given(v0),
-            ..*options
-        },
-        _ => *options,
-    };
-    let options = &shooting_options;
     let mut line_failure = None;
-    match shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure) {
+    let seeded = match shooting_start {
+        // The collocation's start, with the closed form and the joint line behind it.
+        Some(v0) if options.initial_guess == InitialGuess::ClosedForm => {
+            let from_collocation = BoundaryValueOptions {
+                initial_guess: InitialGuess::Given(v0),
+                ..*options
+            };
+            shoot_with_newton(
+                robot,
+                metric,
+                &q0,
+                &q1,
+                &from_collocation,
+                &mut line_failure,
+            )
+            .map(|mut g| {
+                g.report.guess = GuessUsed::Collocation;
+                g
+            })
+            .ok()
+        }
+        _ => None,
+    };
+    let shot = match seeded {
+        Some(g) => Ok(g),
+        None => shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure),
+    };
+    match shot {
         Ok(mut g) => {
             g.report.collocation_failure = collocation_failure;
             Ok(g)

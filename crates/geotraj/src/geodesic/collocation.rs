@@ -769,30 +769,15 @@ pub fn solve_by_collocation(
     options: &CollocationOptions,
     speed_limit: f64,
 ) -> Result<CollocationSolution, Error> {
-    let degree = START_DEGREE.min(options.max_degree.max(2));
-    let grid = grid_of(degree, options.tolerance)?;
+    let tol = options.tolerance;
+    let mut degree = START_DEGREE.min(options.max_degree.max(2));
+    let grid = grid_of(degree, tol)?;
     // Start on the joint-space line.
     let q: Vec<JointVector> = grid
         .nodes()
         .iter()
         .map(|&s| JointVector::from_fn(q0.len(), |i| q0[i] + s * (q1[i] - q0[i])))
         .collect();
-    collocate_from(robot, metric, grid, q, options, speed_limit)
-}
-
-/// The collocation solve from the node values `q` on `grid` (whose first and last values are
-/// the ends, kept exactly), as [`solve_by_collocation`] runs it from the joint line.
-pub(crate) fn collocate_from(
-    robot: &Robot,
-    metric: &Metric,
-    grid: &'static ChebyshevGrid,
-    q: Vec<JointVector>,
-    options: &CollocationOptions,
-    speed_limit: f64,
-) -> Result<CollocationSolution, Error> {
-    let tol = options.tolerance;
-    let mut degree = grid.degree();
-    let (q0, q1) = (q[0], q[degree]);
     let mut stage = Stage::first(robot, metric, options.singular_threshold, grid, q)?;
     let mut iterations = 0;
     let mut evaluations = 0;
@@ -850,8 +835,8 @@ pub(crate) fn collocate_from(
             .map(|&s| stage.grid.interpolate(&stage.q, s))
             .collect();
         // Keep the ends exact.
-        q[0] = q0;
-        q[degree] = q1;
+        q[0] = *q0;
+        q[degree] = *q1;
         stage = stage.refine(grid, q);
         grace = 1;
     }

@@ -20,6 +20,7 @@
 
 use super::chebyshev::ChebyshevGrid;
 use crate::error::Error;
+use crate::linalg::joint_vector::max_abs_of;
 use crate::linalg::JointVector;
 use crate::metric::{geodesic_residual, metric_tensor, Metric};
 use crate::robot::Robot;
@@ -29,6 +30,12 @@ use nalgebra::{DMatrix, DVector};
 const MOST_STEPS: usize = 30;
 /// Most halvings of a step that does not reduce the residual.
 const MOST_HALVINGS: usize = 8;
+/// The rounding floor's residual, as a fraction of the largest inertial torque `|G a|` at the
+/// nodes: where no damped step reduces a residual this small, the equations are solved to
+/// rounding. Measured where no damped step helped, over the 120 long moves of
+/// `examples/survey.rs -- far`: 4e-13 to 1.0e-10 at the five with corrections below 1e-9 rad
+/// (1.5e-12 to 4.2e-11 rad), and 4e-3 or more at every other (corrections of 0.7 rad and more).
+const FLOOR_RESIDUAL: f64 = 1e-9;
 
 /// When a Newton solve stops, and its runaway guard.
 #[derive(Clone, Copy, Debug)]
@@ -46,8 +53,6 @@ pub(crate) struct NewtonLimits {
 pub(crate) struct NewtonLevel {
     /// Newton steps taken.
     pub iterations: usize,
-    /// Residual evaluations (differences and line searches included).
-    pub evaluations: usize,
     /// The last correction `|dQ|_inf` (rad or m), or the error left after it where the
     /// steps converge linearly (as in [`super::collocation`]).
     pub correction: f64,
@@ -56,7 +61,10 @@ pub(crate) struct NewtonLevel {
 /// Runs Newton's method on the collocation equations from the node values `q` on `grid`
 /// (ends fixed, interior updated in place) until the correction is below
 /// `limits.tolerance`. Where no damped step reduces the residual any more (its rounding floor)
-/// a correction up to `limits.acceptable` ends it too, and is reported.
+/// a correction up to `limits.acceptable` ends it too, and is reported, provided the residual
+/// is below [`FLOOR_RESIDUAL`] of the inertial torques `|G a|`. The residual evaluations
+/// (differences and line searches included, and one `G` per node and step) are added to
+/// `evaluations`, failed solves' too.
 ///
 /// Errors: [`Error::CollocationNoConvergence`] when the Jacobian is singular, no damped step
 /// reduces the residual, the path runs away, or `MOST_STEPS` are used up; `done` is added to
@@ -68,6 +76,7 @@ pub(crate) fn newton_collocate(
     q: &mut [JointVector],
     limits: NewtonLimits,
     done: usize,
+    evaluations: &mut usize,
 ) -> Result<NewtonLevel, Error> {
     let NewtonLimits {
         tolerance,
@@ -82,7 +91,6 @@ pub(crate) fn newton_collocate(
     let d2 = grid.second_derivative_matrix();
     let mut v = vec![JointVector::zeros(n); m];
     let mut a = vec![JointVector::zeros(n); m];
-    let mut evaluations = 0;
     let fail =
         |iterations: usize, correction: f64, detail: String| Error::CollocationNoConvergence {
             iterations: done + iterations,
@@ -112,10 +120,10 @@ pub(crate) fn newton_collocate(
         });
         (r, size)
     };
-    let (mut r, mut size) = residuals(q, &mut v, &mut a, &mut evaluations);
+    let (mut r, mut size) = residuals(q, &mut v, &mut a, evaluations);
     let mut previous = f64::INFINITY;
     for k in 0..MOST_STEPS {
-        let speed = v.iter().map(|x| x.max_abs()).fold(0.0, f64::max);
+        let speed = max_abs_of(&v);
         if !size.is_finite() || speed > speed_limit {
             return Err(fail(
                 k,
@@ -126,9 +134,12 @@ pub(crate) fn newton_collocate(
             ));
         }
         let mut jacobian = DMatrix::<f64>::zeros(unknowns, unknowns);
+        // The largest inertial torque `|G a|`, the scale of the residual's rounding.
+        let mut inertial = 0.0_f64;
         for i in 1..degree {
             let row0 = (i - 1) * n;
             let g = metric_tensor(robot, metric, &q[i]);
+            inertial = inertial.max(g.mul_vector(&a[i]).max_abs());
             let base = &r[row0..row0 + n];
             // K_i and C_i by forward differences, column by column.
             for b in 0..n {
@@ -153,7 +164,7 @@ pub(crate) fn newton_collocate(
                     }
                 }
             }
-            evaluations += 2 * n;
+            *evaluations += 2 * n + 1;
         }
         let rhs = DVector::from_iterator(unknowns, r.iter().map(|x| -x));
         let step = match jacobian.lu().solve(&rhs) {
@@ -177,22 +188,20 @@ pub(crate) fn newton_collocate(
                     trial[i][b] += scale * step[(i - 1) * n + b];
                 }
             }
-            let (tr, ts) = residuals(&trial, &mut v, &mut a, &mut evaluations);
+            let (tr, ts) = residuals(&trial, &mut v, &mut a, evaluations);
             // Near the solution the residual is rounding noise: take the full step there.
-            if ts < size || (scale == 1.0 && correction <= tolerance) {
+            if ts < size || (scale == 1.0 && correction <= tolerance && ts.is_finite()) {
                 accepted = Some((trial, tr, ts));
                 break;
             }
             scale *= 0.5;
         }
         let Some((trial, tr, ts)) = accepted else {
-            if correction <= acceptable {
+            if correction <= acceptable && size <= FLOOR_RESIDUAL * inertial {
                 // The rounding floor: the residual is noise, and the step's size is the
                 // uncertainty of the solution.
-                grid.differentiate(q, &mut v);
                 return Ok(NewtonLevel {
                     iterations: k + 1,
-                    evaluations,
                     correction,
                 });
             }
@@ -215,10 +224,8 @@ pub(crate) fn newton_collocate(
             f64::INFINITY
         };
         if scale == 1.0 && (correction <= tolerance || left <= tolerance) {
-            grid.differentiate(q, &mut v);
             return Ok(NewtonLevel {
                 iterations: k + 1,
-                evaluations,
                 correction: correction.min(left),
             });
         }
@@ -274,7 +281,9 @@ mod tests {
             acceptable: 1e-12,
             speed_limit: f64::INFINITY,
         };
-        let level = newton_collocate(&robot, &metric, grid, &mut q, limits, 0).unwrap();
+        let mut evaluations = 0;
+        let level =
+            newton_collocate(&robot, &metric, grid, &mut q, limits, 0, &mut evaluations).unwrap();
         assert!(level.iterations <= 6, "{} Newton steps", level.iterations);
         for (k, (a, b)) in q.iter().zip(&reference.q).enumerate() {
             let gap = a.sub(b).max_abs();
@@ -312,7 +321,7 @@ mod tests {
             acceptable: 1e-12,
             speed_limit: 0.1,
         };
-        let e = newton_collocate(&robot, &metric, grid, &mut q, limits, 0)
+        let e = newton_collocate(&robot, &metric, grid, &mut q, limits, 0, &mut 0)
             .err()
             .unwrap();
         let text = e.to_string();

@@ -18,9 +18,9 @@
 //! halved, down to [`SMALLEST_STEP`]. The steps run at degree [`CONTINUATION_DEGREE`], raised
 //! while a step's solution is far from resolved; at the goal the degree is raised until the
 //! last Chebyshev coefficients fall below the tolerance, up to [`NEWTON_MAX_DEGREE`] (the LU of
-//! `n (N - 1)` unknowns grows as `N^3`). A geodesic not resolved there is handed back as
-//! [`Continued::Unresolved`]: its initial velocity is a start for shooting, whose adaptive
-//! steps resolve what one polynomial cannot.
+//! `n (N - 1)` unknowns grows as `N^3`). A geodesic not resolved there (or where Newton fails
+//! to go higher) is handed back as [`Continued::Unresolved`]: its initial velocity is a start
+//! for shooting, whose adaptive steps resolve what one polynomial cannot.
 
 use super::chebyshev::ChebyshevGrid;
 use super::collocation::{
@@ -38,12 +38,6 @@ const CONTINUATION_DEGREE: usize = 16;
 /// at twice the degree before the continuation goes on: a polynomial that far from resolving
 /// the geodesic is a poor start for the next step.
 const CONTINUATION_TAIL: f64 = 1e-6;
-/// At the goal, the last Chebyshev coefficients must fall below this fraction of the
-/// tolerance. A long move's polynomial has large high derivatives: with the tolerance itself
-/// (1.5e-13 rad against 1e-12), a Panda geodesic between independent configurations had its
-/// `qdd` off by 2e-9 rad/s^2 between the nodes over 2 s, and inverse dynamics by 1.2e-9 N m;
-/// with a tenth, 5e-10 N m at most over 24 such moves.
-const RESOLVED_TAIL: f64 = 0.1;
 /// The highest degree Newton is run at (a dense LU of `n (N - 1)` unknowns per step: 441 for
 /// seven joints).
 const NEWTON_MAX_DEGREE: usize = 64;
@@ -54,10 +48,11 @@ const MOST_SOLVES: usize = 32;
 
 /// How [`continue_to_goal`] ended.
 pub(crate) enum Continued {
-    /// The geodesic, resolved to the tolerance (or to `acceptable` at the highest degree).
+    /// The geodesic, its last Chebyshev coefficients below the tolerance.
     Resolved(CollocationSolution),
-    /// A solution of the collocation equations at the goal at [`NEWTON_MAX_DEGREE`], whose
-    /// last Chebyshev coefficients are above `acceptable`; `error` says so.
+    /// A solution of the collocation equations at the goal whose last Chebyshev coefficients
+    /// are above the tolerance at [`NEWTON_MAX_DEGREE`] (or at the degree where Newton failed
+    /// to go higher); `error` says why it is not the answer.
     Unresolved {
         /// The unresolved polynomial's solution.
         solution: CollocationSolution,
@@ -68,32 +63,46 @@ pub(crate) enum Continued {
 
 /// Solves the geodesic from `q0` to `q1` by Newton collocation with continuation in the goal
 /// (the module docs). The iterations and evaluations reported are those of every solve,
-/// failed ones too.
+/// failed ones too. `speed_limit` bounds `|dq/ds|_inf` at the nodes (the runaway guard).
 ///
-/// The collocation's tolerance is the aim; `acceptable` (at least that tolerance) is the
-/// largest correction and Chebyshev tail accepted where the aim cannot be reached: at Newton's
-/// rounding floor, and at the highest degree. The solution reports both.
+/// The collocation's tolerance is the aim for the correction and the last Chebyshev
+/// coefficients; `acceptable` (raised to the tolerance if below it) is the largest correction
+/// accepted where Newton reaches the residual's rounding floor first (the solution reports
+/// its correction).
 ///
-/// Errors: [`Error::CollocationNoConvergence`] with the continuation's progress in its detail,
-/// when a step falls below 1/64 of the move, 32 Newton solves are used up, Newton fails at the
-/// goal, or the geodesic is not resolved at the highest degree.
+/// Errors: wrong lengths or non-finite ends ([`Error::JointCount`], [`Error::NotFinite`]); a
+/// tolerance or `acceptable` that is not positive and finite; [`Error::CollocationNoConvergence`]
+/// with the continuation's progress in its detail, when a step falls below 1/64 of the move,
+/// 32 Newton solves are used up, or the geodesic is not resolved at the highest degree.
 pub fn solve_by_continuation(
     robot: &Robot,
     metric: &Metric,
-    q0: &JointVector,
-    q1: &JointVector,
+    q0: &[f64],
+    q1: &[f64],
     options: &CollocationOptions,
     acceptable: f64,
     speed_limit: f64,
 ) -> Result<CollocationSolution, Error> {
-    match continue_to_goal(robot, metric, q0, q1, options, acceptable, speed_limit)? {
+    let q0 = robot.check_joint_values("start", q0)?;
+    let q1 = robot.check_joint_values("goal", q1)?;
+    Error::require_positive(
+        "collocation tolerance",
+        "positive and finite",
+        options.tolerance,
+    )?;
+    Error::require_positive(
+        "acceptable collocation correction",
+        "positive and finite",
+        acceptable,
+    )?;
+    match continue_to_goal(robot, metric, &q0, &q1, options, acceptable, speed_limit)? {
         Continued::Resolved(solution) => Ok(solution),
         Continued::Unresolved { error, .. } => Err(error),
     }
 }
 
-/// [`solve_by_continuation`], with the unresolved solution at the highest degree handed back
-/// rather than dropped.
+/// [`solve_by_continuation`] on checked ends and options, with the unresolved solution at the
+/// highest degree handed back rather than dropped.
 pub(crate) fn continue_to_goal(
     robot: &Robot,
     metric: &Metric,
@@ -104,19 +113,28 @@ pub(crate) fn continue_to_goal(
     speed_limit: f64,
 ) -> Result<Continued, Error> {
     let tol = options.tolerance;
-    let acceptable = acceptable.max(tol);
     let max_degree = options.max_degree.clamp(2, NEWTON_MAX_DEGREE);
     let limits = NewtonLimits {
         tolerance: tol,
-        acceptable,
+        acceptable: acceptable.max(tol),
         speed_limit,
     };
-    let goal_at = |l: f64| JointVector::from_fn(q0.len(), |i| q0[i] + l * (q1[i] - q0[i]));
+    // The goal at `l`, exactly `q1` at `l = 1`.
+    let goal_at = |l: f64| {
+        if l >= 1.0 {
+            *q1
+        } else {
+            JointVector::from_fn(q0.len(), |i| q0[i] + l * (q1[i] - q0[i]))
+        }
+    };
     let mut degree = CONTINUATION_DEGREE.min(max_degree);
     let mut grid = grid_of(degree, tol)?;
-    // The geodesic to the goal at `reached` (the constant path at `l = 0`).
+    // The geodesic to the goal at `reached` (the constant path at `l = 0`), on `grid`.
     let mut reached: f64 = 0.0;
     let mut path = vec![*q0; degree + 1];
+    // A start on `grid` for the step to the given `l`, when a step is to be solved again at a
+    // higher degree.
+    let mut retry: Option<(f64, Vec<JointVector>)> = None;
     let mut step = 1.0;
     let (mut iterations, mut evaluations, mut solves) = (0, 0, 0);
     let mut correction = f64::INFINITY;
@@ -133,30 +151,33 @@ pub(crate) fn continue_to_goal(
             });
         }
         solves += 1;
-        let to = (reached + step).min(1.0);
-        let mut trial = shifted_start(grid, &path, &goal_at(reached), &goal_at(to));
-        let solved = newton_collocate(robot, metric, grid, &mut trial, limits, iterations);
+        let (to, mut trial) = retry.take().unwrap_or_else(|| {
+            let to = (reached + step).min(1.0);
+            (
+                to,
+                shifted_start(grid, &path, &goal_at(reached), &goal_at(to)),
+            )
+        });
+        let solved = newton_collocate(
+            robot,
+            metric,
+            grid,
+            &mut trial,
+            limits,
+            iterations,
+            &mut evaluations,
+        );
         match solved {
             Ok(level) => {
                 iterations += level.iterations;
-                evaluations += level.evaluations;
                 correction = level.correction;
                 if to < 1.0 && grid.tail(&trial) > CONTINUATION_TAIL && degree < max_degree {
                     // Far from resolved: this step again at a higher degree, from its solution.
                     let finer = (2 * degree).min(max_degree);
                     let finer_grid = grid_of(finer, tol)?;
-                    let shift = goal_at(to).sub(&goal_at(reached));
-                    // The step's solution, moved back to end at `goal_at(reached)`.
-                    path = finer_grid
-                        .nodes()
-                        .iter()
-                        .map(|&s| {
-                            let q = grid.interpolate(&trial, s);
-                            JointVector::from_fn(q.len(), |i| q[i] - s * shift[i])
-                        })
-                        .collect();
-                    path[0] = *q0;
-                    path[finer] = goal_at(reached);
+                    let start = regrid(grid, &trial, finer_grid, q0, &goal_at(to));
+                    path = regrid(grid, &path, finer_grid, q0, &goal_at(reached));
+                    retry = Some((to, start));
                     (degree, grid) = (finer, finer_grid);
                     continue;
                 }
@@ -171,7 +192,7 @@ pub(crate) fn continue_to_goal(
                 ..
             }) => {
                 iterations = total;
-                step *= 0.5;
+                step = 0.5 * (to - reached);
                 if step < SMALLEST_STEP {
                     return Err(Error::CollocationNoConvergence {
                         iterations,
@@ -180,7 +201,7 @@ pub(crate) fn continue_to_goal(
                         detail: format!(
                             "{detail}; continuation in the goal stopped at {reached:.4} of \
                              the move (a step of {:.4} failed)",
-                            2.0 * step
+                            to - reached
                         ),
                     });
                 }
@@ -191,11 +212,10 @@ pub(crate) fn continue_to_goal(
     // At the goal: raise the degree until the geodesic is resolved.
     loop {
         let tail = grid.tail(&path);
-        let resolved = tail <= RESOLVED_TAIL * tol;
-        if resolved || degree >= max_degree {
-            let mut v = vec![JointVector::zeros(q0.len()); degree + 1];
+        let solution = |path: Vec<JointVector>, iterations, evaluations| {
+            let mut v = vec![JointVector::zeros(q0.len()); path.len()];
             grid.differentiate(&path, &mut v);
-            let solution = CollocationSolution {
+            CollocationSolution {
                 grid,
                 q: path,
                 v,
@@ -203,10 +223,12 @@ pub(crate) fn continue_to_goal(
                 evaluations,
                 correction,
                 tail,
-            };
-            if resolved {
-                return Ok(Continued::Resolved(solution));
             }
+        };
+        if tail <= tol {
+            return Ok(Continued::Resolved(solution(path, iterations, evaluations)));
+        }
+        if degree >= max_degree {
             let error = Error::CollocationNoConvergence {
                 iterations,
                 correction,
@@ -216,26 +238,60 @@ pub(crate) fn continue_to_goal(
                      polynomial of degree {degree} (last Chebyshev coefficients {tail:.3e})"
                 ),
             };
-            return Ok(Continued::Unresolved { solution, error });
+            return Ok(Continued::Unresolved {
+                solution: solution(path, iterations, evaluations),
+                error,
+            });
         }
         let half_tail = half_degree_tail(grid, &path);
         let finer = next_degree(degree, tail, half_tail, tol, max_degree)
             .min(2 * degree)
             .min(max_degree);
         let finer_grid = grid_of(finer, tol)?;
-        let mut q: Vec<JointVector> = finer_grid
-            .nodes()
-            .iter()
-            .map(|&s| grid.interpolate(&path, s))
-            .collect();
-        q[0] = *q0;
-        q[finer] = *q1;
-        let level = newton_collocate(robot, metric, finer_grid, &mut q, limits, iterations)?;
-        iterations += level.iterations;
-        evaluations += level.evaluations;
-        correction = level.correction;
-        (degree, grid, path) = (finer, finer_grid, q);
+        let mut q = regrid(grid, &path, finer_grid, q0, q1);
+        let mut spent = evaluations;
+        match newton_collocate(
+            robot, metric, finer_grid, &mut q, limits, iterations, &mut spent,
+        ) {
+            Ok(level) => {
+                iterations += level.iterations;
+                evaluations = spent;
+                correction = level.correction;
+                (degree, grid, path) = (finer, finer_grid, q);
+            }
+            Err(error @ Error::CollocationNoConvergence { .. }) => {
+                // The solution at this degree is still a start for shooting.
+                let done = match &error {
+                    Error::CollocationNoConvergence { iterations, .. } => *iterations,
+                    _ => iterations,
+                };
+                return Ok(Continued::Unresolved {
+                    solution: solution(path, done, spent),
+                    error,
+                });
+            }
+            Err(e) => return Err(e),
+        }
     }
+}
+
+/// The interpolant through `q` (on `grid`) at the nodes of `finer`, with the ends set
+/// exactly to `start` and `end`.
+fn regrid(
+    grid: &ChebyshevGrid,
+    q: &[JointVector],
+    finer: &ChebyshevGrid,
+    start: &JointVector,
+    end: &JointVector,
+) -> Vec<JointVector> {
+    let mut out: Vec<JointVector> = finer
+        .nodes()
+        .iter()
+        .map(|&s| grid.interpolate(q, s))
+        .collect();
+    out[0] = *start;
+    out[finer.degree()] = *end;
+    out
 }
 
 /// The geodesic's node values `q` (on `grid`, ending at `from_goal`) shifted to end at `goal`:
@@ -290,11 +346,7 @@ mod tests {
         );
         let c =
             solve_by_continuation(&robot, &metric, &q0, &q1, &options, 1e-10, speed_limit).unwrap();
-        assert!(
-            c.tail <= RESOLVED_TAIL * options.tolerance,
-            "tail {:e}",
-            c.tail
-        );
+        assert!(c.tail <= options.tolerance, "tail {:e}", c.tail);
         assert_eq!(c.q[0][..], q0[..]);
         assert_eq!(c.q[c.grid.degree()][..], q1[..]);
         // The covariant residual vanishes at the nodes.
@@ -328,6 +380,39 @@ mod tests {
                 && text.contains("not resolved by a polynomial of degree 20"),
             "{text}"
         );
+    }
+
+    #[test]
+    fn bad_ends_and_options_are_errors_not_panics() {
+        let robot = shared_panda();
+        let metric = Metric::kinetic();
+        let (q0, q1) = long_move();
+        let options = CollocationOptions::default();
+        let short = [0.0; 6];
+        assert!(matches!(
+            solve_by_continuation(&robot, &metric, &short, &q1, &options, 1e-10, 1e4),
+            Err(Error::JointCount { .. })
+        ));
+        let mut nan = q1;
+        nan[2] = f64::NAN;
+        assert!(matches!(
+            solve_by_continuation(&robot, &metric, &q0, &nan, &options, 1e-10, 1e4),
+            Err(Error::NotFinite { .. })
+        ));
+        for bad in [0.0, -1.0, f64::INFINITY, f64::NAN] {
+            let odd = CollocationOptions {
+                tolerance: bad,
+                ..options
+            };
+            assert!(
+                solve_by_continuation(&robot, &metric, &q0, &q1, &odd, 1e-10, 1e4).is_err(),
+                "tolerance {bad}"
+            );
+            assert!(
+                solve_by_continuation(&robot, &metric, &q0, &q1, &options, bad, 1e4).is_err(),
+                "acceptable {bad}"
+            );
+        }
     }
 
     #[test]
