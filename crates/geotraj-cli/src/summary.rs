@@ -98,9 +98,17 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         s,
         "endpoint error      {endpoint_error:.3e} rad (max over joints of |q(T) - goal|)"
     );
+    // A lone kinetic term of weight 1 has a physical unit: its length is the integral of
+    // sqrt(qd^T M qd) dt, in sqrt(kg m^2) = kg^1/2 m.
+    let units = match f.metric.terms() {
+        [t] if t.weight == 1.0 && matches!(t.term, MetricTerm::Kinetic) => {
+            "kg^1/2 m, the integral of sqrt(qd^T M qd) dt"
+        }
+        _ => "metric units",
+    };
     let _ = writeln!(
         s,
-        "geodesic length     {length:.9e} (metric units; speed varies by {spread:.1e} relative)"
+        "geodesic length     {length:.9e} ({units}; speed varies by {spread:.1e} relative)"
     );
     let line_length =
         joint_line_length(f.robot, f.metric, &traj.samples[0].q, &f.geodesic.goal, 64);
@@ -151,11 +159,19 @@ pub fn plan_summary(f: &PlanFacts) -> String {
             degree,
             correction,
             tail,
+            continuation_solves,
         } => {
+            let how = match continuation_solves {
+                0 => "from the joint line".to_string(),
+                k => format!(
+                    "by Newton with continuation in the goal ({k} solves; a long move, on which \
+                     the iteration from the joint line did not contract)"
+                ),
+            };
             let _ = writeln!(
                 s,
-                "collocation         degree {degree}, {} iterations from the joint line, {} \
-                 residual evaluations",
+                "collocation         degree {degree}, {} iterations {how}, {} residual \
+                 evaluations",
                 rep.iterations, rep.evaluations
             );
             let _ = writeln!(

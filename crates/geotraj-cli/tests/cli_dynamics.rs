@@ -565,3 +565,43 @@ fn a_prismatic_joint_far_out_is_an_overflow_error_in_dynamics_and_fk() {
     let (text, _) = succeeds(&["fk", "--robot", stacked, "--q", "1e308,-1e308", "--json"]);
     assert!(text.starts_with("{\"position\":[0.0,0.0,0.0]"), "{text}");
 }
+
+#[test]
+fn a_long_kinetic_move_is_solved_by_continuation_and_the_summary_says_so() {
+    // Joints 3, 5 and 7 travel 2.1 to 3.1 rad: the collocation from the joint line does not
+    // contract here, and Newton collocation with continuation in the goal solves it.
+    let (to, from) = (
+        "-0.8,0.4,1.4,-0.8,-1.2,0.8,1.9",
+        "-0.2,0.7,-0.7,-1.0,1.2,2.5,-1.2",
+    );
+    let (_, summary) = succeeds(&[
+        "plan",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_link8",
+        "--from",
+        from,
+        "--to",
+        to,
+        "--rate",
+        "20",
+        "--metric",
+        "kinetic",
+    ]);
+    assert!(
+        summary.contains("by Newton with continuation in the goal ("),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("(kg^1/2 m, the integral of sqrt(qd^T M qd) dt;"),
+        "{summary}"
+    );
+    let geodesic = summary_value(&summary, "geodesic length");
+    let line = summary_value(&summary, "joint-line length");
+    assert!(geodesic < line, "geodesic {geodesic} >= joint line {line}");
+    assert!(
+        summary_value(&summary, "endpoint error") < 1e-10,
+        "{summary}"
+    );
+}

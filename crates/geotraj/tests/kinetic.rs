@@ -185,22 +185,26 @@ fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
             let (q0, q1) = random_far_move(&robot, &mut rng);
             let what = format!("{} far move {k}", robot.name());
             let report = check_kinetic_geodesic(&robot, &q0, &q1, FAR_TORQUE, &what);
-            // The direct collocation with `solve_geodesic`'s own runaway guard.
-            let (a, b) = (
-                JointVector::from_slice(&q0).unwrap(),
-                JointVector::from_slice(&q1).unwrap(),
-            );
-            let speed_limit = Guards::default().runaway_factor * b.sub(&a).max_abs().max(1e-3);
-            let direct = solve_by_collocation(
-                &robot,
-                &Metric::kinetic(),
-                &a,
-                &b,
-                &CollocationOptions::default(),
-                speed_limit,
-            );
             match report.method {
-                SolvedBy::Collocation { .. } if direct.is_err() => by_continuation += 1,
+                SolvedBy::Collocation {
+                    continuation_solves,
+                    ..
+                } if continuation_solves > 0 => {
+                    // The direct collocation, with `solve_geodesic`'s own runaway guard, had
+                    // failed on it.
+                    let (a, b) = (
+                        JointVector::from_slice(&q0).unwrap(),
+                        JointVector::from_slice(&q1).unwrap(),
+                    );
+                    let limit = Guards::default().runaway_factor * b.sub(&a).max_abs().max(1e-3);
+                    let options = CollocationOptions::default();
+                    let kinetic = Metric::kinetic();
+                    assert!(
+                        solve_by_collocation(&robot, &kinetic, &a, &b, &options, limit).is_err(),
+                        "{what}: continued although the direct collocation converges"
+                    );
+                    by_continuation += 1;
+                }
                 SolvedBy::Shooting if report.guess == GuessUsed::Collocation => {
                     by_seeded_shooting += 1
                 }

@@ -124,6 +124,9 @@ pub enum SolvedBy {
         correction: f64,
         /// The size of the last two Chebyshev coefficients (rad or m).
         tail: f64,
+        /// Newton solves of the continuation in the goal, for a long move on which the
+        /// iteration from the joint line did not contract (0: it did).
+        continuation_solves: usize,
     },
 }
 
@@ -328,6 +331,7 @@ fn collocated(c: CollocationSolution, goal: JointVector) -> Geodesic {
                 degree,
                 correction: c.correction,
                 tail: c.tail,
+                continuation_solves: c.continuation_solves,
             },
             collocation_failure: None,
         },

@@ -95,6 +95,9 @@ pub struct CollocationSolution {
     pub correction: f64,
     /// The size of the last two Chebyshev coefficients of `q`.
     pub tail: f64,
+    /// Newton solves of the continuation in the goal (`geodesic::continuation`), failed ones
+    /// too; 0 when the preconditioned iteration from the joint line solved it.
+    pub continuation_solves: usize,
 }
 
 /// How one degree's iterations ended.
@@ -807,6 +810,7 @@ pub fn solve_by_collocation(
                 evaluations,
                 correction: level.correction,
                 tail,
+                continuation_solves: 0,
             });
         }
         if tail <= tol {

@@ -212,7 +212,7 @@ pub(crate) fn continue_to_goal(
     // At the goal: raise the degree until the geodesic is resolved.
     loop {
         let tail = grid.tail(&path);
-        let solution = |path: Vec<JointVector>, iterations, evaluations| {
+        let solution = |path: Vec<JointVector>, iterations, evaluations, solves| {
             let mut v = vec![JointVector::zeros(q0.len()); path.len()];
             grid.differentiate(&path, &mut v);
             CollocationSolution {
@@ -223,10 +223,16 @@ pub(crate) fn continue_to_goal(
                 evaluations,
                 correction,
                 tail,
+                continuation_solves: solves,
             }
         };
         if tail <= tol {
-            return Ok(Continued::Resolved(solution(path, iterations, evaluations)));
+            return Ok(Continued::Resolved(solution(
+                path,
+                iterations,
+                evaluations,
+                solves,
+            )));
         }
         if degree >= max_degree {
             let error = Error::CollocationNoConvergence {
@@ -239,7 +245,7 @@ pub(crate) fn continue_to_goal(
                 ),
             };
             return Ok(Continued::Unresolved {
-                solution: solution(path, iterations, evaluations),
+                solution: solution(path, iterations, evaluations, solves),
                 error,
             });
         }
@@ -250,6 +256,7 @@ pub(crate) fn continue_to_goal(
         let finer_grid = grid_of(finer, tol)?;
         let mut q = regrid(grid, &path, finer_grid, q0, q1);
         let mut spent = evaluations;
+        solves += 1;
         match newton_collocate(
             robot, metric, finer_grid, &mut q, limits, iterations, &mut spent,
         ) {
@@ -266,7 +273,7 @@ pub(crate) fn continue_to_goal(
                     _ => iterations,
                 };
                 return Ok(Continued::Unresolved {
-                    solution: solution(path, done, spent),
+                    solution: solution(path, done, spent, solves),
                     error,
                 });
             }
