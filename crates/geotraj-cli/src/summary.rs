@@ -106,12 +106,15 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         }
         _ => "metric units",
     };
-    let _ = writeln!(
-        s,
-        "geodesic length     {length:.9e} ({units}; speed varies by {spread:.1e} relative)"
-    );
     let line_length =
         joint_line_length(f.robot, f.metric, &traj.samples[0].q, &f.geodesic.goal, 64);
+    // The speed's spread relative to a zero speed is rounding over rounding.
+    let speed = if line_length == 0.0 {
+        "a zero-length move".to_string()
+    } else {
+        format!("speed varies by {spread:.1e} relative")
+    };
+    let _ = writeln!(s, "geodesic length     {length:.9e} ({units}; {speed})");
     let _ = writeln!(
         s,
         "joint-line length   {line_length:.9e} (the joint-space straight line in the same metric)"

@@ -605,3 +605,27 @@ fn a_long_kinetic_move_is_solved_by_continuation_and_the_summary_says_so() {
         "{summary}"
     );
 }
+
+#[test]
+fn a_zero_length_move_says_so_rather_than_a_relative_spread_of_rounding() {
+    let (_, summary) = succeeds(&[
+        "plan",
+        "--robot",
+        PANDA,
+        "--tip",
+        "panda_link8",
+        "--from",
+        FROM,
+        "--to",
+        FROM,
+        "--rate",
+        "20",
+        "--metric",
+        "kinetic",
+    ]);
+    assert!(summary.contains("; a zero-length move)"), "{summary}");
+    assert!(
+        summary_value(&summary, "geodesic length") < 1e-12,
+        "{summary}"
+    );
+}
