@@ -1,22 +1,9 @@
 //! The command-line tool end to end: outputs that a controller or a notebook reads, and one
 //! clear error line with a non-zero exit for each kind of bad input.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn geotraj(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geotraj"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("geotraj-cli-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
+use common::{geotraj, temp_dir};
+use std::process::Output;
 
 const FROM: &str = "-1.73173,-0.43816,-1.93838,0.06514,-0.53183,-0.65825";
 const TO: &str = "-1.33122,-0.38488,-1.89743,0.05567,-0.52889,-0.55279";

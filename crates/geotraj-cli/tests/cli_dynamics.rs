@@ -2,22 +2,8 @@
 //! each other, overflow and bad mass properties are one clear error line, and every `--metric`
 //! grammar error is the tool's own (exit code 1), not the argument parser's.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn geotraj(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geotraj"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("geotraj-cli-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
+use common::{geotraj, succeeds, summary_value, temp_dir};
 
 /// The Franka Panda URDF of `shared/robots` (beside the checkout).
 const PANDA: &str = concat!(
@@ -41,28 +27,6 @@ fn fails(args: &[&str]) -> String {
     assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
     assert!(stdout.is_empty(), "{args:?} printed {stdout}");
     stderr
-}
-
-/// Runs a command expected to succeed and returns (stdout, stderr).
-fn succeeds(args: &[&str]) -> (String, String) {
-    let out = geotraj(args);
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    assert!(out.status.success(), "{args:?}: {stderr}");
-    (String::from_utf8_lossy(&out.stdout).to_string(), stderr)
-}
-
-/// The number after `label` in a summary.
-fn summary_value(summary: &str, label: &str) -> f64 {
-    let line = summary
-        .lines()
-        .find(|l| l.starts_with(label))
-        .unwrap_or_else(|| panic!("no {label:?} in {summary}"));
-    line[label.len()..]
-        .split_whitespace()
-        .next()
-        .unwrap()
-        .parse()
-        .unwrap_or_else(|e| panic!("{line:?}: {e}"))
 }
 
 fn list(text: &str) -> Vec<f64> {

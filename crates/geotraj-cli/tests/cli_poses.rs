@@ -1,50 +1,14 @@
 //! Pose goals from the command line: `ik`, `plan --to-pose / --from-pose`, `compare`, and one
 //! clear error line with a non-zero exit for each bad pose input.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn geotraj(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geotraj"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("geotraj-poses-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
+use common::{fails_with_one_line as fails, succeeds as ok, temp_dir};
 
 const FROM: &str = "-1.73173,-0.43816,-1.93838,0.06514,-0.53183,-0.65825";
 const TO: &str = "-1.33122,-0.38488,-1.89743,0.05567,-0.52889,-0.55279";
 
 fn numbers(text: &str) -> Vec<f64> {
     text.split(',').map(|v| v.trim().parse().unwrap()).collect()
-}
-
-fn ok(args: &[&str]) -> (String, String) {
-    let out = geotraj(args);
-    let (stdout, stderr) = (
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    );
-    assert!(out.status.success(), "{args:?}: {stderr}");
-    (stdout, stderr)
-}
-
-/// Runs a command expected to fail; returns its one `error:` line.
-fn fails(args: &[&str]) -> String {
-    let out = geotraj(args);
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-    stderr
 }
 
 /// `x,y,z,qx,qy,qz,qw` of the RS06L tool at `q`, from `geotraj fk`.

@@ -2,47 +2,8 @@
 //! error line naming the singularity (with the time on the move) or the violated limit, and
 //! the flags that avoid it.
 
-use std::process::{Command, Output};
-
-fn geotraj(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geotraj"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-/// Runs a command expected to fail and returns its stderr, checking it is one `error:` line.
-fn fails(args: &[&str]) -> String {
-    let out = geotraj(args);
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
-    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
-    stderr
-}
-
-/// Runs a command expected to succeed and returns (stdout, stderr).
-fn succeeds(args: &[&str]) -> (String, String) {
-    let out = geotraj(args);
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    assert!(out.status.success(), "{args:?}: {stderr}");
-    (String::from_utf8_lossy(&out.stdout).to_string(), stderr)
-}
-
-/// The number after `label` in a summary.
-fn summary_value(summary: &str, label: &str) -> f64 {
-    let line = summary
-        .lines()
-        .find(|l| l.starts_with(label))
-        .unwrap_or_else(|| panic!("no {label:?} in {summary}"));
-    line[label.len()..]
-        .split_whitespace()
-        .next()
-        .unwrap()
-        .parse()
-        .unwrap()
-}
+mod common;
+use common::{fails_with_one_line as fails, geotraj, succeeds, summary_value};
 
 const CROSS_FROM: &str = "0.2,-0.4,-2.2,0.3,-0.4,0.2";
 const CROSS_TO: &str = "0.3,-0.3,-2.1,0.2,0.4,0.1";
