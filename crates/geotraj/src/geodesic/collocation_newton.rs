@@ -254,6 +254,14 @@ mod tests {
         )
     }
 
+    /// The joint line from `q0` to `q1` at the nodes of `grid`.
+    fn joint_line_on(grid: &ChebyshevGrid, q0: &JointVector, q1: &JointVector) -> Vec<JointVector> {
+        grid.nodes()
+            .iter()
+            .map(|&s| JointVector::from_fn(q0.len(), |i| q0[i] + s * (q1[i] - q0[i])))
+            .collect()
+    }
+
     #[test]
     fn newton_from_the_joint_line_finds_the_preconditioned_iterations_solution() {
         // Two algorithms for the same equations: Newton's quadratic steps and the
@@ -271,11 +279,7 @@ mod tests {
         )
         .unwrap();
         let grid = reference.grid;
-        let mut q: Vec<JointVector> = grid
-            .nodes()
-            .iter()
-            .map(|&s| JointVector::from_fn(7, |i| q0[i] + s * (q1[i] - q0[i])))
-            .collect();
+        let mut q = joint_line_on(grid, &q0, &q1);
         let limits = NewtonLimits {
             tolerance: 1e-12,
             acceptable: 1e-12,
@@ -310,11 +314,7 @@ mod tests {
         let metric = Metric::kinetic();
         let (q0, q1) = benchmark_move();
         let grid = ChebyshevGrid::cached(12).unwrap();
-        let mut q: Vec<JointVector> = grid
-            .nodes()
-            .iter()
-            .map(|&s| JointVector::from_fn(7, |i| q0[i] + s * (q1[i] - q0[i])))
-            .collect();
+        let mut q = joint_line_on(grid, &q0, &q1);
         // A speed limit below the joint line's own speed stops it at once.
         let limits = NewtonLimits {
             tolerance: 1e-12,
