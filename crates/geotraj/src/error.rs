@@ -36,7 +36,7 @@ pub enum RobotError {
         axis: [f64; 3],
     },
     /// `lower > upper`.
-    #[error("{joint} lower limit {lower} > upper limit {upper}")]
+    #[error("{joint} lower limit {} > upper limit {}", readable(*lower), readable(*upper))]
     LimitsInverted {
         /// The joint.
         joint: String,
@@ -46,7 +46,7 @@ pub enum RobotError {
         upper: f64,
     },
     /// A velocity or effort limit that is not positive.
-    #[error("{joint} {what} limit {value} is not positive")]
+    #[error("{joint} {what} limit {} is not positive", readable(*value))]
     BadLimit {
         /// The joint.
         joint: String,
@@ -252,7 +252,12 @@ pub enum Error {
         value: f64,
     },
     /// A configuration outside the position limits.
-    #[error("{what}: joint {joint} ({name}) = {value} is outside its limits [{lower}, {upper}]")]
+    #[error(
+        "{what}: joint {joint} ({name}) = {} is outside its limits [{}, {}]",
+        readable(*value),
+        readable(*lower),
+        readable(*upper)
+    )]
     OutsideLimits {
         /// Which input.
         what: String,
@@ -268,7 +273,7 @@ pub enum Error {
         upper: f64,
     },
     /// A parameter outside its domain (duration, rate, tolerance, weight, length scale, ...).
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", readable(*value))]
     InvalidParameter {
         /// The parameter.
         name: &'static str,
@@ -406,7 +411,9 @@ pub enum Error {
     },
     /// A trajectory sample outside a joint limit.
     #[error(
-        "{kind} limit violated: joint {joint} ({name}) = {value} at t = {t} s (limit {limit})"
+        "{kind} limit violated: joint {joint} ({name}) = {} at t = {t} s (limit {})",
+        readable(*value),
+        readable(*limit)
     )]
     LimitViolation {
         /// "position" or "velocity".
@@ -553,5 +560,36 @@ impl Error {
                 value,
             })
         }
+    }
+}
+
+/// `x` as Rust prints it (the shortest form that reads back), except that a magnitude below
+/// 1e-4 or from 1e16 up is printed with an exponent (`1e-120`, not 120 digits).
+fn readable(x: f64) -> String {
+    let m = x.abs();
+    if m == 0.0 || !m.is_finite() || (1e-4..1e16).contains(&m) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short_at_every_magnitude() {
+        assert_eq!(readable(-2.9), "-2.9");
+        assert_eq!(readable(0.0), "0");
+        assert_eq!(readable(1e-120), "1e-120");
+        assert_eq!(readable(1e300), "1e300");
+        assert_eq!(readable(f64::NAN), "NaN");
+        let e = Error::InvalidParameter {
+            name: "duration",
+            requirement: "positive",
+            value: -1e-200,
+        };
+        assert_eq!(e.to_string(), "duration must be positive, got -1e-200");
     }
 }

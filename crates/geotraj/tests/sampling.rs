@@ -178,3 +178,36 @@ fn interpolated_samples_match_exact_ones_for_other_metrics_and_arms() {
         RK4_BOUNDS,
     );
 }
+
+#[test]
+fn a_duration_too_short_for_finite_derivatives_is_an_error_naming_the_duration() {
+    // The path is fine; qd, qdd and qddd scale as 1/T, 1/T^2 and 1/T^3 and overflow.
+    let robot = rs06l();
+    let metric = Metric::pose(1e-3);
+    let g = solve_geodesic(
+        &robot,
+        &metric,
+        &TABLE3_START,
+        &TABLE3_GOAL,
+        &BoundaryValueOptions::default(),
+    )
+    .unwrap();
+    let options = SamplingOptions::uniform(1e-120, 1e121);
+    let short = |f: Result<_, geotraj::Error>| match f {
+        Err(e @ geotraj::Error::InvalidParameter { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.starts_with("duration (s) must be long enough"),
+                "{text}"
+            );
+        }
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("no error"),
+    };
+    short(sample_at(&robot, &metric, &g, &options, &Guards::default(), 5e-121).map(|_| ()));
+    let few = SamplingOptions::uniform(1e-120, 2e120);
+    short(sample_trajectory(&robot, &metric, &g, &few, &Guards::default()).map(|_| ()));
+    // A short but representable duration samples fine.
+    let brisk = SamplingOptions::uniform(1e-3, 2e3);
+    assert!(sample_trajectory(&robot, &metric, &g, &brisk, &Guards::default()).is_ok());
+}

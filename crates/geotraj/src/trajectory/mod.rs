@@ -162,6 +162,7 @@ fn exact_point(
 fn assemble(
     robot: &Robot,
     t: f64,
+    duration: f64,
     phase: &Phase,
     p: &PathPoint,
     guards: &Guards,
@@ -212,6 +213,16 @@ fn assemble(
         .iter()
         .all(|v| v.is_finite())
     {
+        if [p.q, p.v, p.a, p.j].iter().all(|v| v.is_finite()) {
+            // The path is fine; its time derivatives, which scale as 1/T, 1/T^2 and 1/T^3,
+            // overflow.
+            return Err(Error::InvalidParameter {
+                name: "duration (s)",
+                requirement: "long enough that the joint velocities, accelerations and jerks \
+                              stay finite (they scale as 1/T, 1/T^2 and 1/T^3)",
+                value: duration,
+            });
+        }
         return Err(Error::SingularMetric {
             s: phase.s,
             q: p.q.to_vec(),
@@ -234,7 +245,7 @@ pub fn sample_at(
 ) -> Result<TrajectorySample, Error> {
     let phase = options.time_law.phase(t, options.duration);
     let point = exact_point(robot, metric, geodesic, guards, phase.s)?;
-    assemble(robot, t, &phase, &point, guards)
+    assemble(robot, t, options.duration, &phase, &point, guards)
 }
 
 /// One integrator step with the Hermite interpolants of the path and of the tool's motion.
@@ -348,7 +359,14 @@ pub fn sample_trajectory(
         let phase = options.time_law.phase(t, options.duration);
         let s = phase.s.clamp(0.0, 1.0);
         let k = steps.partition_point(|st| st.s0 <= s).saturating_sub(1);
-        samples.push(assemble(robot, t, &phase, &steps[k].point(n, s), guards)?);
+        samples.push(assemble(
+            robot,
+            t,
+            options.duration,
+            &phase,
+            &steps[k].point(n, s),
+            guards,
+        )?);
     }
     Ok(Trajectory {
         joint_names: robot.joint_names(),
