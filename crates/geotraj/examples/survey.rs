@@ -3,7 +3,7 @@
 //! to shooting, and the mean evaluations, iterations and final degree of the rest.
 //!
 //! With `-- far`, each goal is drawn independently of its start inside the same limits (moves
-//! of up to about 5 rad per joint), not within 1 rad of it.
+//! of up to about 4 rad per joint), not within 1 rad of it.
 //!
 //! `cargo run --release -p geotraj --example survey [-- far]` (`VERBOSE=1` prints every move).
 

@@ -56,8 +56,8 @@ fn random_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
     (q0, q1)
 }
 
-/// Two independent random configurations well inside the limits: moves of up to about 5 rad
-/// per joint.
+/// Two independent random configurations well inside the limits: moves of up to about 4 rad
+/// per joint (the limits cut to [-3, 3] rad, less 15% at each end).
 fn random_far_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
     let inside = |rng: &mut StdRng, robot: &Robot| -> Vec<f64> {
         robot
@@ -168,14 +168,14 @@ fn kinetic_geodesics_conserve_energy_need_no_torque_and_beat_the_joint_line() {
 
 /// The torque bound on long moves. Their inertial torques `M qdd` reach 46 N m (0.45 N m on
 /// the moves of the test above), and the sampled `qdd` (septic Hermite interpolation between
-/// exact points, `trajectory`) carries about 1e-10 to 2.4e-9 of them as error, as it does on
+/// exact points, `trajectory`) carries about 5e-11 to 2.4e-9 of them as error, as it does on
 /// the shorter moves (measured; up to 9e-9 N m on the KR16).
 const FAR_TORQUE: TorqueBound = TorqueBound::RelativeToInertial(1e-8);
 
 #[test]
 fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
-    // Long moves (up to about 5 rad per joint), on which the collocation from the joint line
-    // does not contract for about a third of the pairs: they are solved by Newton collocation
+    // Long moves (up to about 4 rad per joint), on which the collocation from the joint line
+    // does not contract for about half of the pairs (15 of these 24): they are solved by Newton collocation
     // with continuation in the goal, and by shooting from its start where one polynomial of
     // degree 64 does not resolve the geodesic.
     let mut rng = StdRng::seed_from_u64(17);

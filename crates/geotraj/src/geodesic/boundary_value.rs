@@ -145,6 +145,14 @@ pub struct Geodesic {
 
 /// Solves the geodesic boundary-value problem from `q0` to `q1` in `metric`.
 ///
+/// With [`BoundaryValueMethod::Auto`] and a kinetic term (or with
+/// [`BoundaryValueMethod::Collocation`]) it runs the preconditioned collocation from the joint
+/// line ([`super::solve_by_collocation`]); where that does not converge (long moves), Newton
+/// collocation with continuation in the goal ([`super::solve_by_continuation`]). With `Auto`,
+/// where that fails or one polynomial of the highest degree does not resolve the geodesic,
+/// shooting follows: from that polynomial's initial velocity ([`GuessUsed::Collocation`]) if
+/// there is one, then from the usual starts. The report says which.
+///
 /// The first integration from the closed-form start follows the straight tool line
 /// (design.md section 4), so it doubles as the scan of that line for singularities: when it
 /// stops (runaway joint speed or singular `G`) and the solve then fails, the error is an

@@ -3,7 +3,7 @@
 //!
 //! Why: the preconditioned collocation iteration ([`super::collocation`]) starts from the
 //! joint line and freezes the velocity coupling at the middle of the path. On long moves
-//! (joints travelling 2 to 5 rad between independent configurations) it does not contract,
+//! (joints travelling 2 to 4 rad between independent configurations) it does not contract,
 //! and shooting from the joint line's velocity stalls too: on 30 such moves per shared URDF,
 //! 20 to 26 of 30 were solved before this module, 3 to 11 of those only by shooting
 //! (`cargo run --release -p geotraj --example survey -- far`). Newton's method on the
@@ -45,6 +45,10 @@ const NEWTON_MAX_DEGREE: usize = 64;
 const SMALLEST_STEP: f64 = 1.0 / 64.0;
 /// The most Newton solves of the continuation, solved and failed together.
 const MOST_SOLVES: usize = 32;
+/// The most Newton steps of the continuation in all (each a dense LU: about 10 ms at degree 64
+/// for seven joints on the 2026-12-18 machine), so that a hopeless move hands over to shooting
+/// within seconds. The 120 long moves of `examples/survey.rs -- far` took 31 to 38 on average.
+const MOST_NEWTON_STEPS: usize = 200;
 
 /// How [`continue_to_goal`] ended.
 pub(crate) enum Continued {
@@ -73,7 +77,8 @@ pub(crate) enum Continued {
 /// Errors: wrong lengths or non-finite ends ([`Error::JointCount`], [`Error::NotFinite`]); a
 /// tolerance or `acceptable` that is not positive and finite; [`Error::CollocationNoConvergence`]
 /// with the continuation's progress in its detail, when a step falls below 1/64 of the move,
-/// 32 Newton solves are used up, or the geodesic is not resolved at the highest degree.
+/// 32 Newton solves or 200 Newton steps are used up, Newton fails while raising the degree at
+/// the goal (that failure), or the geodesic is not resolved at the highest degree.
 pub fn solve_by_continuation(
     robot: &Robot,
     metric: &Metric,
@@ -139,14 +144,15 @@ pub(crate) fn continue_to_goal(
     let (mut iterations, mut evaluations, mut solves) = (0, 0, 0);
     let mut correction = f64::INFINITY;
     while reached < 1.0 {
-        if solves == MOST_SOLVES {
+        if solves == MOST_SOLVES || iterations >= MOST_NEWTON_STEPS {
             return Err(Error::CollocationNoConvergence {
                 iterations,
                 correction,
                 tolerance: tol,
                 detail: format!(
                     "; Newton collocation with continuation in the goal stopped at \
-                     {reached:.4} of the move after {MOST_SOLVES} solves"
+                     {reached:.4} of the move after {solves} solves and {iterations} Newton \
+                     steps"
                 ),
             });
         }
@@ -234,7 +240,7 @@ pub(crate) fn continue_to_goal(
                 solves,
             )));
         }
-        if degree >= max_degree {
+        if degree >= max_degree || iterations >= MOST_NEWTON_STEPS {
             let error = Error::CollocationNoConvergence {
                 iterations,
                 correction,
