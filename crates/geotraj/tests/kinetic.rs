@@ -34,18 +34,23 @@ fn arms() -> Vec<Robot> {
     ]
 }
 
-/// A random configuration well inside the limits, and a goal within 0.4 rad of it.
-fn random_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
-    let inside = |rng: &mut StdRng, lo: f64, hi: f64| {
-        let (lo, hi) = (lo.max(-3.0), hi.min(3.0));
-        let margin = 0.15 * (hi - lo);
-        rng.random_range(lo + margin..hi - margin)
-    };
-    let q0: Vec<f64> = robot
+/// A random configuration well inside the limits: each joint in its limits cut to [-3, 3] rad,
+/// less 15% at each end.
+fn random_configuration(robot: &Robot, rng: &mut StdRng) -> Vec<f64> {
+    robot
         .joints()
         .iter()
-        .map(|j| inside(rng, j.limits.lower, j.limits.upper))
-        .collect();
+        .map(|j| {
+            let (lo, hi) = (j.limits.lower.max(-3.0), j.limits.upper.min(3.0));
+            let margin = 0.15 * (hi - lo);
+            rng.random_range(lo + margin..hi - margin)
+        })
+        .collect()
+}
+
+/// A random configuration well inside the limits, and a goal within 0.4 rad of it.
+fn random_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
+    let q0 = random_configuration(robot, rng);
     let q1: Vec<f64> = q0
         .iter()
         .zip(robot.joints())
@@ -57,21 +62,10 @@ fn random_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Two independent random configurations well inside the limits: moves of up to about 4 rad
-/// per joint (the limits cut to [-3, 3] rad, less 15% at each end).
+/// per joint.
 fn random_far_move(robot: &Robot, rng: &mut StdRng) -> (Vec<f64>, Vec<f64>) {
-    let inside = |rng: &mut StdRng, robot: &Robot| -> Vec<f64> {
-        robot
-            .joints()
-            .iter()
-            .map(|j| {
-                let (lo, hi) = (j.limits.lower.max(-3.0), j.limits.upper.min(3.0));
-                let margin = 0.15 * (hi - lo);
-                rng.random_range(lo + margin..hi - margin)
-            })
-            .collect()
-    };
-    let q0 = inside(rng, robot);
-    (q0, inside(rng, robot))
+    let q0 = random_configuration(robot, rng);
+    (q0, random_configuration(robot, rng))
 }
 
 /// The bound on inverse dynamics without gravity along a sampled kinetic geodesic.

@@ -743,6 +743,25 @@ pub(super) fn next_degree(
     guess.clamp(low, max.max(low))
 }
 
+/// The interpolant through `q` (on `grid`) at the nodes of `finer`, with the ends set
+/// exactly to `start` and `end`.
+pub(super) fn regrid(
+    grid: &ChebyshevGrid,
+    q: &[JointVector],
+    finer: &ChebyshevGrid,
+    start: &JointVector,
+    end: &JointVector,
+) -> Vec<JointVector> {
+    let mut out: Vec<JointVector> = finer
+        .nodes()
+        .iter()
+        .map(|&s| grid.interpolate(q, s))
+        .collect();
+    out[0] = *start;
+    out[finer.degree()] = *end;
+    out
+}
+
 /// The tail of the interpolant through `q` (on `grid`) re-sampled at half the degree.
 pub(super) fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
     let half = grid.degree() / 2;
@@ -833,14 +852,7 @@ pub fn solve_by_collocation(
         let half_tail = half_degree_tail(stage.grid, &stage.q);
         degree = next_degree(degree, tail, half_tail, tol, options.max_degree).min(2 * degree);
         let grid = grid_of(degree, tol)?;
-        let mut q: Vec<JointVector> = grid
-            .nodes()
-            .iter()
-            .map(|&s| stage.grid.interpolate(&stage.q, s))
-            .collect();
-        // Keep the ends exact.
-        q[0] = *q0;
-        q[degree] = *q1;
+        let q = regrid(stage.grid, &stage.q, grid, q0, q1);
         stage = stage.refine(grid, q);
         grace = 1;
     }

@@ -24,7 +24,7 @@
 
 use super::chebyshev::ChebyshevGrid;
 use super::collocation::{
-    grid_of, half_degree_tail, next_degree, CollocationOptions, CollocationSolution,
+    grid_of, half_degree_tail, next_degree, regrid, CollocationOptions, CollocationSolution,
 };
 use super::collocation_newton::{newton_collocate, NewtonLimits};
 use crate::error::Error;
@@ -261,50 +261,35 @@ pub(crate) fn continue_to_goal(
             .min(max_degree);
         let finer_grid = grid_of(finer, tol)?;
         let mut q = regrid(grid, &path, finer_grid, q0, q1);
-        let mut spent = evaluations;
         solves += 1;
         match newton_collocate(
-            robot, metric, finer_grid, &mut q, limits, iterations, &mut spent,
+            robot,
+            metric,
+            finer_grid,
+            &mut q,
+            limits,
+            iterations,
+            &mut evaluations,
         ) {
             Ok(level) => {
                 iterations += level.iterations;
-                evaluations = spent;
                 correction = level.correction;
                 (degree, grid, path) = (finer, finer_grid, q);
             }
-            Err(error @ Error::CollocationNoConvergence { .. }) => {
+            Err(
+                error @ Error::CollocationNoConvergence {
+                    iterations: done, ..
+                },
+            ) => {
                 // The solution at this degree is still a start for shooting.
-                let done = match &error {
-                    Error::CollocationNoConvergence { iterations, .. } => *iterations,
-                    _ => iterations,
-                };
                 return Ok(Continued::Unresolved {
-                    solution: solution(path, done, spent, solves),
+                    solution: solution(path, done, evaluations, solves),
                     error,
                 });
             }
             Err(e) => return Err(e),
         }
     }
-}
-
-/// The interpolant through `q` (on `grid`) at the nodes of `finer`, with the ends set
-/// exactly to `start` and `end`.
-fn regrid(
-    grid: &ChebyshevGrid,
-    q: &[JointVector],
-    finer: &ChebyshevGrid,
-    start: &JointVector,
-    end: &JointVector,
-) -> Vec<JointVector> {
-    let mut out: Vec<JointVector> = finer
-        .nodes()
-        .iter()
-        .map(|&s| grid.interpolate(q, s))
-        .collect();
-    out[0] = *start;
-    out[finer.degree()] = *end;
-    out
 }
 
 /// The geodesic's node values `q` (on `grid`, ending at `from_goal`) shifted to end at `goal`:
