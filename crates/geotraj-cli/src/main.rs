@@ -2,6 +2,7 @@
 //!
 //! The library (`geotraj`) never prints; this crate owns flags, files and exit codes.
 
+mod branch_table;
 mod commands;
 mod error;
 mod figures;
@@ -10,37 +11,22 @@ mod output;
 mod planning;
 mod plot;
 mod pose_arg;
-mod pose_planning;
 mod robot_source;
 mod summary;
 mod values;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
-use planning::{integrator_named, time_law_named, PlanRequest};
+use geotraj::planner::{
+    pose_metric_for, Endpoint, LimitPolicy, PlanOptions, Planner, PoseEndOptions, DEFAULT_LAMBDA,
+    DEFAULT_LENGTH_SCALE,
+};
+use planning::{integrator_named, method_named, time_law_named};
 use robot_source::{load_robot, ChainSelection};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use values::{parse_joints, positive};
-
-/// Default weight `lambda` of the joint term (docs/redundancy.md: the line distance grows like
-/// `lambda L^2`, the orientation error like `lambda`, the joint speed at a singularity like
-/// `1 / sqrt(lambda)`).
-const DEFAULT_LAMBDA: f64 = 1e-3;
-
-/// Default length scale `L` of the pose metric (m): the paper's millimetres.
-const DEFAULT_LENGTH_SCALE: f64 = 1e-3;
-
-/// The metric when `--metric` is not given: the paper's pose metric, or for a robot with more
-/// than 6 joints (where the pose metric has rank 6 < n) the regularized `pose + lambda * joint`.
-fn default_metric(joints: usize) -> &'static str {
-    if joints > 6 {
-        "pose+joint"
-    } else {
-        "pose"
-    }
-}
 
 #[derive(Parser)]
 #[command(
@@ -103,14 +89,10 @@ fn endpoint(
     pose: (&str, Option<&String>),
     deg: bool,
     format: pose_arg::PoseFormat,
-) -> Result<commands::plan::Endpoint, CliError> {
+) -> Result<Endpoint, CliError> {
     match (joints.1, pose.1) {
-        (Some(q), None) => Ok(commands::plan::Endpoint::Joints(parse_joints(
-            joints.0, q, deg,
-        )?)),
-        (None, Some(p)) => Ok(commands::plan::Endpoint::Pose(pose_arg::parse_pose(
-            pose.0, p, format,
-        )?)),
+        (Some(q), None) => Ok(Endpoint::Joints(parse_joints(joints.0, q, deg)?)),
+        (None, Some(p)) => Ok(Endpoint::Pose(pose_arg::parse_pose(pose.0, p, format)?)),
         (Some(_), Some(_)) => Err(CliError::argument(
             joints.0,
             format!("give {} or {}, not both", joints.0, pose.0),
@@ -355,32 +337,30 @@ fn run(cli: Cli) -> Result<(), CliError> {
         } => {
             let robot = robot.load()?;
             let start = parse_joints("--from", &from, false)?;
-            let goal = match endpoint(
+            let goal = endpoint(
                 ("--to", to.as_ref()),
                 ("--to-pose", to_pose.as_ref()),
                 false,
                 pose_format.format(),
-            )? {
-                commands::plan::Endpoint::Joints(q) => commands::compare::CompareGoal::Joints(q),
-                commands::plan::Endpoint::Pose(p) => commands::compare::CompareGoal::Pose(p),
-            };
+            )?;
             let duration = positive("--duration", duration)?;
             let rate = positive("--rate", rate)?;
             positive("--lambda", lambda)?;
             positive("--length-scale", length_scale)?;
             let metric = metric_spec::parse_metric(&metric, robot.dof(), length_scale, lambda)?;
-            let req = commands::compare::CompareRequest {
-                robot: &robot,
-                metric: &metric,
-                start: &start,
-                goal,
+            let options = PlanOptions {
+                metric: Some(metric),
                 duration,
                 rate,
-                integrator: geotraj::geodesic::Integrator::default(),
-                tolerance: 1e-10,
-                lambda,
+                pose_end: PoseEndOptions {
+                    regularization: Some(lambda),
+                    ..Default::default()
+                },
+                limits: LimitPolicy::Report,
+                ..Default::default()
             };
-            print(&commands::compare::run(&req, &out)?);
+            let planner = Planner::new(&robot, options);
+            print(&commands::compare::run(&planner, &start, goal, &out)?);
         }
         Command::Fk {
             robot,
@@ -439,37 +419,31 @@ fn run(cli: Cli) -> Result<(), CliError> {
             if rk4_steps == 0 {
                 return Err(CliError::argument("--rk4-steps", "must be at least 1"));
             }
-            let metric = metric.unwrap_or_else(|| default_metric(robot.dof()).to_string());
-            let metric = metric_spec::parse_metric(&metric, robot.dof(), length_scale, lambda)?;
-            let law = time_law_named(&time_law)?;
-            let req = PlanRequest {
-                robot: &robot,
-                metric: &metric,
-                start: &[],
-                goal: &[],
-                sampling: geotraj::trajectory::SamplingOptions {
-                    duration,
-                    rate,
-                    time_law: law,
-                },
+            let metric = match metric {
+                Some(text) => metric_spec::parse_metric(&text, robot.dof(), length_scale, lambda)?,
+                None => pose_metric_for(&robot, length_scale, lambda),
+            };
+            let options = PlanOptions {
+                metric: Some(metric),
+                duration,
+                rate,
+                time_law: time_law_named(&time_law)?,
                 integrator: integrator_named(&integrator, rk4_steps, integration_tolerance)?,
                 tolerance,
-                method: planning::method_named(&method)?,
+                method: method_named(&method)?,
+                pose_end: PoseEndOptions {
+                    regularization: Some(lambda),
+                    all_branches,
+                    allow_singular_goal,
+                },
+                limits: if allow_limit_violations {
+                    LimitPolicy::Report
+                } else {
+                    LimitPolicy::Enforce
+                },
             };
-            let choice = commands::plan::PoseChoice {
-                all_branches,
-                allow_singular_goal,
-                lambda,
-            };
-            let result = commands::plan::run_endpoints(
-                &req,
-                &from,
-                &to,
-                &choice,
-                &time_law,
-                out.as_deref(),
-                allow_limit_violations,
-            )?;
+            let planner = Planner::new(&robot, options);
+            let result = commands::plan::run(&planner, from, to, &time_law, out.as_deref())?;
             for w in &result.warnings {
                 eprintln!("{w}");
             }

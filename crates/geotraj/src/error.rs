@@ -370,6 +370,13 @@ pub enum Error {
         /// Largest rank of the metric.
         rank: usize,
     },
+    /// A move whose two ends are poses: the branch of neither end is fixed.
+    #[error(
+        "both ends of the move are poses, but a move needs a configuration at one end: give \
+         it as joint values (the branch of the other end is then chosen as the shortest \
+         geodesic from it)"
+    )]
+    PoseAtBothEnds,
     /// The adaptive integrator could not meet its tolerance.
     #[error("the integrator's step size fell to {step:e} at path parameter s = {s}")]
     StepSizeUnderflow {

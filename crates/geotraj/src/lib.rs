@@ -22,6 +22,7 @@ pub mod kinematics;
 pub mod linalg;
 pub mod metric;
 pub mod paper;
+pub mod planner;
 pub mod pose;
 pub mod robot;
 pub mod time_law;

@@ -70,6 +70,22 @@ impl TimeLaw {
         }
     }
 
+    /// The time `t in [0, T]` at which the law reaches path parameter `s` (every law is
+    /// increasing), by bisection to `1e-12 T`: where on the move a path event (a singularity
+    /// at `s`) happens.
+    pub fn time_at(&self, s: f64, duration: f64) -> f64 {
+        let (mut lo, mut hi) = (0.0, duration);
+        while hi - lo > 1e-12 * duration {
+            let mid = 0.5 * (lo + hi);
+            if self.phase(mid, duration).s < s {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
     /// The largest `ds/dtau` over `[0, 1]` (1, 15/8, 35/16): how much faster than uniform the
     /// law moves at its peak.
     pub fn peak_speed_factor(&self) -> f64 {

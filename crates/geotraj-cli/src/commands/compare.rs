@@ -4,54 +4,21 @@
 //! and overlay plots.
 
 use crate::error::CliError;
-use crate::planning::{describe_integrator, plan, PlanRequest};
+use crate::planning::{describe_integrator, planning_error};
 use crate::plot::{write_figure, Figure, Panel, Series};
-use crate::pose_planning::{plan_to_pose, PoseGoalRequest};
 use crate::summary::describe_metric;
 use geotraj::baselines::{
     cartesian_line, joint_linear, joint_quintic, sampled_path_length, CartesianLineOptions,
 };
-use geotraj::geodesic::BoundaryValueMethod;
-use geotraj::geodesic::Integrator;
 use geotraj::kinematics::forward_kinematics;
 use geotraj::linalg::JointVector;
 use geotraj::metric::Metric;
+use geotraj::planner::{Endpoint, Planner};
 use geotraj::trajectory::{cartesian_deviation, peak_joint_values, SamplingOptions, Trajectory};
 use geotraj::Robot;
-use nalgebra::IsometryMatrix3;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-/// The goal of a comparison.
-pub enum CompareGoal {
-    /// A configuration.
-    Joints(Vec<f64>),
-    /// A tool pose (the geodesic chooses the branch; the joint-space methods go to it).
-    Pose(IsometryMatrix3<f64>),
-}
-
-/// What to compare.
-pub struct CompareRequest<'a> {
-    /// The robot.
-    pub robot: &'a Robot,
-    /// The metric (of the geodesic, and of every method's length).
-    pub metric: &'a Metric,
-    /// Start configuration.
-    pub start: &'a [f64],
-    /// Goal.
-    pub goal: CompareGoal,
-    /// Duration (s).
-    pub duration: f64,
-    /// Sample rate (Hz).
-    pub rate: f64,
-    /// Integrator of the geodesic.
-    pub integrator: Integrator,
-    /// Endpoint tolerance of the geodesic.
-    pub tolerance: f64,
-    /// Weight of the regularizing joint term for pose goals.
-    pub lambda: f64,
-}
 
 /// One method's outcome.
 pub struct MethodRun {
@@ -79,64 +46,40 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
     (value, t0.elapsed())
 }
 
-/// Plans the move with every method.
-pub fn compare(req: &CompareRequest) -> Result<Comparison, CliError> {
-    let sampling = SamplingOptions::uniform(req.duration, req.rate);
+/// Plans the move from the configuration `start` to `goal` with every method: the geodesic
+/// by `planner` (for a pose goal it chooses the branch, and the joint-space methods go to that
+/// configuration), the baselines over the planner's duration and rate.
+pub fn compare(planner: &Planner, start: &[f64], goal: Endpoint) -> Result<Comparison, CliError> {
+    let robot = planner.robot();
+    let options = planner.options();
+    let sampling = SamplingOptions::uniform(options.duration, options.rate);
     sampling.validate()?;
-    let start = req.robot.check_configuration("--from", req.start)?;
-    let (geodesic, goal, goal_pose, geodesic_time) = match &req.goal {
-        CompareGoal::Joints(q1) => {
-            let q1 = req.robot.check_configuration("--to", q1)?;
-            let planned = plan(&PlanRequest {
-                robot: req.robot,
-                metric: req.metric,
-                start: &start,
-                goal: &q1,
-                sampling,
-                integrator: req.integrator,
-                tolerance: req.tolerance,
-                method: BoundaryValueMethod::Auto,
-            })?;
-            let time = planned.solve_time + planned.sample_time;
-            (
-                planned.trajectory,
-                q1,
-                forward_kinematics(req.robot, &q1),
-                time,
-            )
-        }
-        CompareGoal::Pose(pose) => {
-            let (planned, plan) = plan_to_pose(
-                &PoseGoalRequest {
-                    robot: req.robot,
-                    metric: req.metric,
-                    start: &start,
-                    pose,
-                    integrator: req.integrator,
-                    tolerance: req.tolerance,
-                    method: BoundaryValueMethod::Auto,
-                    lambda: req.lambda,
-                    all_branches: false,
-                    allow_singular_goal: false,
-                },
-                &sampling,
-            )?;
-            let time = planned.solve_time + planned.sample_time;
-            (planned.trajectory, plan.goal(), *pose, time)
-        }
+    let start = robot.check_configuration("--from", start)?;
+    if let Endpoint::Joints(q1) = &goal {
+        robot.check_configuration("--to", q1)?;
+    }
+    let goal_pose = match &goal {
+        Endpoint::Pose(pose) => Some(*pose),
+        Endpoint::Joints(_) => None,
     };
+    let (plan, geodesic_time) = timed(|| planner.plan(&start[..], goal));
+    let plan = plan.map_err(|e| planning_error(e, options))?;
+    let goal = JointVector::from_slice(plan.goal()).expect("the robot's joint count");
+    let goal_pose = goal_pose.unwrap_or_else(|| forward_kinematics(robot, &goal));
+    let (duration, rate) = (options.duration, options.rate);
+    let metric = describe_metric(planner.metric());
     let mut methods = vec![MethodRun {
         name: "geodesic",
-        trajectory: Ok(geodesic),
+        trajectory: Ok(plan.trajectory),
         compute_time: geodesic_time,
     }];
-    let (linear, t) = timed(|| joint_linear(req.robot, &start, &goal, req.duration, req.rate));
+    let (linear, t) = timed(|| joint_linear(robot, &start, &goal, duration, rate));
     methods.push(MethodRun {
         name: "joint linear",
         trajectory: linear.map_err(CliError::from),
         compute_time: t,
     });
-    let (quintic, t) = timed(|| joint_quintic(req.robot, &start, &goal, req.duration, req.rate));
+    let (quintic, t) = timed(|| joint_quintic(robot, &start, &goal, duration, rate));
     methods.push(MethodRun {
         name: "joint quintic",
         trajectory: quintic.map_err(CliError::from),
@@ -144,7 +87,7 @@ pub fn compare(req: &CompareRequest) -> Result<Comparison, CliError> {
     });
     let (line, t) = timed(|| {
         cartesian_line(
-            req.robot,
+            robot,
             &start,
             &goal_pose,
             &sampling,
@@ -159,7 +102,7 @@ pub fn compare(req: &CompareRequest) -> Result<Comparison, CliError> {
     Ok(Comparison {
         methods,
         goal,
-        metric: describe_metric(req.metric),
+        metric,
     })
 }
 
@@ -385,18 +328,25 @@ pub fn write_comparison_figures(c: &Comparison, dir: &Path) -> Result<Vec<PathBu
     Ok(written)
 }
 
-/// Compares, and returns the table followed by the files written into `out_dir`.
-pub fn run(req: &CompareRequest, out_dir: &Path) -> Result<String, CliError> {
-    let c = compare(req)?;
+/// Compares, and returns the table followed by the files written into `out_dir`. Every
+/// method's length is measured in the planner's metric.
+pub fn run(
+    planner: &Planner,
+    start: &[f64],
+    goal: Endpoint,
+    out_dir: &Path,
+) -> Result<String, CliError> {
+    let c = compare(planner, start, goal)?;
+    let (robot, options) = (planner.robot(), planner.options());
     let mut report = format!(
         "robot {} ({} joints), T = {} s, {} Hz, geodesic integrator {}\n",
-        req.robot.name(),
-        req.robot.dof(),
-        req.duration,
-        req.rate,
-        describe_integrator(&req.integrator)
+        robot.name(),
+        robot.dof(),
+        options.duration,
+        options.rate,
+        describe_integrator(&options.integrator)
     );
-    report.push_str(&comparison_table(req.robot, req.metric, &c));
+    report.push_str(&comparison_table(robot, planner.metric(), &c));
     for path in write_comparison_figures(&c, out_dir)? {
         let _ = writeln!(report, "wrote {}", path.display());
     }

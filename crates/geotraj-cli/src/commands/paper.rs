@@ -4,17 +4,15 @@ use crate::commands::plan::write_file;
 use crate::error::CliError;
 use crate::figures::write_paper_figures;
 use crate::output::trajectory_csv;
-use crate::planning::{describe_integrator, plan, PlanRequest};
+use crate::planning::{describe_integrator, planning_error};
 use crate::summary::{plan_summary, PlanFacts};
-use geotraj::geodesic::BoundaryValueMethod;
-use geotraj::geodesic::Integrator;
 use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::{Metric, PoseMetric};
 use geotraj::paper::{
     table2_erratum, PrintedPose, DURATION, TABLE2_GOAL, TABLE2_START, TABLE3_GOAL, TABLE3_START,
 };
+use geotraj::planner::{Endpoint, LimitPolicy, PlanOptions, Planner};
 use geotraj::robot::builtin::rs06l;
-use geotraj::trajectory::SamplingOptions;
 use geotraj::Robot;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -61,54 +59,50 @@ pub fn table2(robot: &Robot) -> String {
 }
 
 /// Runs the example: prints Table 2, solves the geodesic from Table 3's t = 0 to t = 5 s with the
-/// paper's units (L = 1 mm), writes `DIR/trajectory.csv` and the figures. Returns the report.
+/// paper's units (L = 1 mm), writes `DIR/trajectory.csv` and the figures, and compares it with
+/// the baselines. Returns the report.
 pub fn run(out_dir: &Path) -> Result<String, CliError> {
     let robot = rs06l();
-    let metric = Metric::pose(PoseMetric::PAPER.length_scale);
-    let integrator = Integrator::default();
-    let req = PlanRequest {
-        robot: &robot,
-        metric: &metric,
-        start: &TABLE3_START,
-        goal: &TABLE3_GOAL,
-        sampling: SamplingOptions::uniform(DURATION, 1000.0),
-        integrator,
-        tolerance: 1e-10,
-        method: BoundaryValueMethod::Auto,
+    let options = PlanOptions {
+        metric: Some(Metric::pose(PoseMetric::PAPER.length_scale)),
+        duration: DURATION,
+        ..Default::default()
     };
-    let planned = plan(&req)?;
+    let planner = Planner::new(&robot, options);
+    let plan = planner
+        .plan(TABLE3_START, TABLE3_GOAL)
+        .map_err(|e| planning_error(e, planner.options()))?;
     let mut report = table2(&robot);
     report.push('\n');
     report.push_str("Geodesic from Table 3 (t = 0) to Table 3 (t = 5 s), 1 kHz\n");
     report.push_str(&plan_summary(&PlanFacts {
         robot: &robot,
-        metric: &metric,
-        integrator: describe_integrator(&integrator),
-        geodesic: &planned.geodesic,
-        trajectory: &planned.trajectory,
-        solve_time: planned.solve_time,
-        sample_time: planned.sample_time,
+        metric: &plan.metric,
+        integrator: describe_integrator(&planner.options().integrator),
+        geodesic: &plan.geodesic,
+        trajectory: &plan.trajectory,
+        solve_time: plan.solve_time,
+        sample_time: plan.sample_time,
         time_law: "uniform".into(),
     }));
     let csv = out_dir.join("trajectory.csv");
-    write_file(&csv, &trajectory_csv(&planned.trajectory))?;
+    write_file(&csv, &trajectory_csv(&plan.trajectory))?;
     let _ = writeln!(report, "\nwrote {}", csv.display());
-    for path in write_paper_figures(&planned.trajectory, out_dir)? {
+    for path in write_paper_figures(&plan.trajectory, out_dir)? {
         let _ = writeln!(report, "wrote {}", path.display());
     }
     report.push('\n');
-    report.push_str(&crate::commands::compare::run(
-        &crate::commands::compare::CompareRequest {
-            robot: &robot,
-            metric: &metric,
-            start: &TABLE3_START,
-            goal: crate::commands::compare::CompareGoal::Joints(TABLE3_GOAL.to_vec()),
-            duration: DURATION,
-            rate: 1000.0,
-            integrator,
-            tolerance: 1e-10,
-            lambda: 1e-3,
+    let compare_planner = Planner::new(
+        &robot,
+        PlanOptions {
+            limits: LimitPolicy::Report,
+            ..planner.options().clone()
         },
+    );
+    report.push_str(&crate::commands::compare::run(
+        &compare_planner,
+        &TABLE3_START,
+        Endpoint::Joints(TABLE3_GOAL.to_vec()),
         out_dir,
     )?);
     Ok(report)

@@ -1,85 +1,8 @@
-//! Planning to a pose goal: the library's branch selection, then sampling of the chosen
-//! geodesic, and the table of branches.
+//! The branch selection of a pose end, as the summary prints it.
 
-use crate::error::CliError;
-use crate::planning::{boundary_value_options, Planned};
 use crate::summary::describe_metric;
-use geotraj::geodesic::{BoundaryValueMethod, Guards, Integrator};
-use geotraj::goal::{solve_to_pose, BranchOutcome, GoalOptions, MetricUsed, PoseGoalPlan};
-use geotraj::metric::Metric;
-use geotraj::trajectory::{sample_trajectory, SamplingOptions};
-use geotraj::Robot;
-use nalgebra::IsometryMatrix3;
+use geotraj::goal::{BranchOutcome, MetricUsed, PoseGoalPlan};
 use std::fmt::Write as _;
-use std::time::Instant;
-
-/// A request to plan from a configuration to a pose.
-pub struct PoseGoalRequest<'a> {
-    /// The robot.
-    pub robot: &'a Robot,
-    /// The metric.
-    pub metric: &'a Metric,
-    /// Start configuration.
-    pub start: &'a [f64],
-    /// Goal pose.
-    pub pose: &'a IsometryMatrix3<f64>,
-    /// Integrator.
-    pub integrator: Integrator,
-    /// Endpoint tolerance.
-    pub tolerance: f64,
-    /// Shooting, collocation or the library's choice.
-    pub method: BoundaryValueMethod,
-    /// Weight of the joint term of the regularized metric.
-    pub lambda: f64,
-    /// Solve every branch.
-    pub all_branches: bool,
-    /// Accept a goal on a singularity.
-    pub allow_singular_goal: bool,
-}
-
-/// Selects the branch (no sampling).
-pub fn select_branch(req: &PoseGoalRequest) -> Result<PoseGoalPlan, CliError> {
-    req.robot.check_configuration("start", req.start)?;
-    let options = GoalOptions {
-        boundary_value: boundary_value_options(req.integrator, req.tolerance, req.method),
-        regularization: Some(req.lambda),
-        all_branches: req.all_branches,
-        allow_singular_goal: req.allow_singular_goal,
-        ..Default::default()
-    };
-    Ok(solve_to_pose(
-        req.robot, req.metric, req.start, req.pose, &options,
-    )?)
-}
-
-/// Selects the branch and samples the chosen geodesic.
-pub fn plan_to_pose(
-    req: &PoseGoalRequest,
-    sampling: &SamplingOptions,
-) -> Result<(Planned, PoseGoalPlan), CliError> {
-    sampling.validate()?;
-    let t0 = Instant::now();
-    let plan = select_branch(req)?;
-    let solve_time = t0.elapsed();
-    let t1 = Instant::now();
-    let trajectory = sample_trajectory(
-        req.robot,
-        plan.chosen_metric(),
-        plan.geodesic(),
-        sampling,
-        &Guards::default(),
-    )?;
-    let sample_time = t1.elapsed();
-    Ok((
-        Planned {
-            geodesic: plan.geodesic().clone(),
-            trajectory,
-            solve_time,
-            sample_time,
-        },
-        plan,
-    ))
-}
 
 fn metric_name(plan: &PoseGoalPlan, used: MetricUsed) -> String {
     match used {

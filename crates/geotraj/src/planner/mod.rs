@@ -1,0 +1,197 @@
+//! The front door: [`Planner::plan`] turns two ends of a move (configurations or tool poses)
+//! into a checked, sampled geodesic trajectory.
+//!
+//! ```
+//! use geotraj::planner::{Planner, PlanOptions};
+//! use geotraj::robot::builtin::rs06l;
+//!
+//! let robot = rs06l();
+//! let planner = Planner::new(&robot, PlanOptions { duration: 2.0, ..Default::default() });
+//! let start = [-1.73173, -0.43816, -1.93838, 0.06514, -0.53183, -0.65825];
+//! let goal = [-1.0, -0.3, -1.8, 0.1, -0.6, -0.5];
+//! let plan = planner.plan(start, goal)?;
+//! assert_eq!(plan.trajectory.samples.len(), 2001);
+//! # Ok::<(), geotraj::Error>(())
+//! ```
+//!
+//! It applies, in one place, the policies a move needs:
+//! - the metric: the given one, or [`default_metric`] (the paper's pose metric, regularized
+//!   by a joint term for arms with more than 6 joints);
+//! - both ends checked against the joint limits, every option validated before any work;
+//! - a pose end: every inverse-kinematics branch is a candidate, the shortest geodesic wins
+//!   ([`crate::goal::solve_to_pose`]), retried in `metric + lambda * joint` where the metric
+//!   alone cannot reach a branch;
+//! - the boundary-value solve ([`crate::geodesic::solve_geodesic`]);
+//! - sampling at the rate and time law ([`crate::trajectory::sample_trajectory`]);
+//! - the joint position and velocity limits along every sample ([`LimitPolicy`]).
+
+mod endpoint;
+mod options;
+mod plan;
+
+pub use endpoint::Endpoint;
+pub use options::{
+    default_metric, pose_metric_for, LimitPolicy, PlanOptions, PoseEndOptions, DEFAULT_LAMBDA,
+    DEFAULT_LENGTH_SCALE,
+};
+pub use plan::{BranchChoice, Plan};
+
+use crate::error::Error;
+use crate::geodesic::{solve_geodesic, Geodesic, Guards};
+use crate::goal::{solve_to_pose, GoalOptions, PoseGoalPlan};
+use crate::metric::Metric;
+use crate::robot::Robot;
+use crate::trajectory::{check_limits, sample_trajectory};
+use nalgebra::IsometryMatrix3;
+use std::time::{Duration, Instant};
+
+/// Plans moves of one robot with one set of options. Cheap to build; holds no state between
+/// plans.
+#[derive(Clone, Debug)]
+pub struct Planner<'a> {
+    robot: &'a Robot,
+    options: PlanOptions,
+    metric: Metric,
+}
+
+impl<'a> Planner<'a> {
+    /// A planner for `robot` with `options` (see [`PlanOptions::default`] for the defaults).
+    pub fn new(robot: &'a Robot, options: PlanOptions) -> Self {
+        let metric = options.metric_for(robot);
+        Planner {
+            robot,
+            options,
+            metric,
+        }
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        self.robot
+    }
+
+    /// The options.
+    pub fn options(&self) -> &PlanOptions {
+        &self.options
+    }
+
+    /// The metric moves are planned in (the given one or the robot's default).
+    pub fn metric(&self) -> &Metric {
+        &self.metric
+    }
+
+    /// Plans the move from `from` to `to`, either of which may be a pose (not both).
+    ///
+    /// Errors: an invalid option, metric or end ([`Error::JointCount`], [`Error::NotFinite`],
+    /// [`Error::OutsideLimits`], [`Error::InvalidParameter`]); for a pose end the errors of
+    /// [`solve_to_pose`]; the solver's errors ([`Error::Singularity`] naming where the path
+    /// meets a singularity, [`Error::RankDeficientMetric`], non-convergence); a joint limit
+    /// crossed along the path ([`Error::LimitViolation`], with [`LimitPolicy::Enforce`]);
+    /// [`Error::PoseAtBothEnds`].
+    pub fn plan(&self, from: impl Into<Endpoint>, to: impl Into<Endpoint>) -> Result<Plan, Error> {
+        self.options.validate()?;
+        self.metric.validate(self.robot)?;
+        match (from.into(), to.into()) {
+            (Endpoint::Joints(a), Endpoint::Joints(b)) => {
+                let (geodesic, solve_time) = self.solve(&a, &b)?;
+                self.finish(geodesic, self.metric.clone(), None, solve_time)
+            }
+            (Endpoint::Joints(a), Endpoint::Pose(pose)) => {
+                let t0 = Instant::now();
+                let selection = self.select_branch(&a, &pose)?;
+                let solve_time = t0.elapsed();
+                self.finish(
+                    selection.geodesic().clone(),
+                    selection.chosen_metric().clone(),
+                    Some(BranchChoice::Goal(selection)),
+                    solve_time,
+                )
+            }
+            (Endpoint::Pose(pose), Endpoint::Joints(b)) => {
+                // The geodesic from the goal to each branch of the start pose is the move's
+                // path reversed: the shortest of them chooses the start.
+                let t0 = Instant::now();
+                let selection = self.select_branch(&b, &pose)?;
+                let start = selection.goal().to_vec();
+                let metric = selection.chosen_metric().clone();
+                let geodesic = solve_geodesic(
+                    self.robot,
+                    &metric,
+                    &start,
+                    &b,
+                    &self.options.boundary_value(),
+                )?;
+                let solve_time = t0.elapsed();
+                self.finish(
+                    geodesic,
+                    metric,
+                    Some(BranchChoice::Start(selection)),
+                    solve_time,
+                )
+            }
+            (Endpoint::Pose(_), Endpoint::Pose(_)) => Err(Error::PoseAtBothEnds),
+        }
+    }
+
+    /// The geodesic between two configurations, both checked against the limits.
+    fn solve(&self, q0: &[f64], q1: &[f64]) -> Result<(Geodesic, Duration), Error> {
+        let q0 = self.robot.check_configuration("start", q0)?;
+        let q1 = self.robot.check_configuration("goal", q1)?;
+        let t0 = Instant::now();
+        let geodesic = solve_geodesic(
+            self.robot,
+            &self.metric,
+            &q0,
+            &q1,
+            &self.options.boundary_value(),
+        )?;
+        Ok((geodesic, t0.elapsed()))
+    }
+
+    /// The branch of `pose` at the end of the shortest geodesic from `q`.
+    fn select_branch(&self, q: &[f64], pose: &IsometryMatrix3<f64>) -> Result<PoseGoalPlan, Error> {
+        self.robot.check_configuration("start", q)?;
+        let p = &self.options.pose_end;
+        let options = GoalOptions {
+            boundary_value: self.options.boundary_value(),
+            regularization: p.regularization,
+            all_branches: p.all_branches,
+            allow_singular_goal: p.allow_singular_goal,
+            ..Default::default()
+        };
+        solve_to_pose(self.robot, &self.metric, q, pose, &options)
+    }
+
+    /// Samples the geodesic and checks the limits along it.
+    fn finish(
+        &self,
+        geodesic: Geodesic,
+        metric: Metric,
+        branches: Option<BranchChoice>,
+        solve_time: Duration,
+    ) -> Result<Plan, Error> {
+        let t0 = Instant::now();
+        let trajectory = sample_trajectory(
+            self.robot,
+            &metric,
+            &geodesic,
+            &self.options.sampling(),
+            &Guards::default(),
+        )?;
+        let sample_time = t0.elapsed();
+        let limit_violation = match (check_limits(self.robot, &trajectory), self.options.limits) {
+            (Ok(()), _) => None,
+            (Err(e), LimitPolicy::Enforce) => return Err(e),
+            (Err(e), LimitPolicy::Report) => Some(e),
+        };
+        Ok(Plan {
+            geodesic,
+            trajectory,
+            metric,
+            branches,
+            limit_violation,
+            solve_time,
+            sample_time,
+        })
+    }
+}

@@ -1,0 +1,169 @@
+//! [`PlanOptions`]: everything about a move except its ends, with the defaults of the
+//! command-line tool.
+
+use crate::error::Error;
+use crate::geodesic::{BoundaryValueMethod, BoundaryValueOptions, CollocationOptions, Integrator};
+use crate::metric::{JointMetric, Metric, MetricTerm};
+use crate::robot::Robot;
+use crate::time_law::{check_duration, TimeLaw};
+use crate::trajectory::SamplingOptions;
+
+/// Default length scale `L` of the pose metric (m): positions count in millimetres, the paper's
+/// units, so that one millimetre of travel weighs as much as one radian of tool rotation
+/// (docs/design.md section 2).
+pub const DEFAULT_LENGTH_SCALE: f64 = 1e-3;
+
+/// Default weight `lambda` of the joint term in `pose + lambda * joint`: with `L = 1 mm` it
+/// keeps the tool within about 1e-7 m of the line while bounding joint speeds at singularities
+/// (docs/redundancy.md: the line distance grows like `lambda L^2`, the joint speed at a
+/// singularity like `1 / sqrt(lambda)`).
+pub const DEFAULT_LAMBDA: f64 = 1e-3;
+
+/// The metric a move is planned in when none is given: the paper's pose metric with
+/// [`DEFAULT_LENGTH_SCALE`], or, for an arm with more than 6 joints (where the pose metric has
+/// rank 6 < n and the geodesic equation is singular), `pose + DEFAULT_LAMBDA * joint`.
+pub fn default_metric(robot: &Robot) -> Metric {
+    pose_metric_for(robot, DEFAULT_LENGTH_SCALE, DEFAULT_LAMBDA)
+}
+
+/// The pose metric with length scale `length_scale` (m) for an arm of up to 6 joints; for more,
+/// `pose + lambda * joint` (identity joint metric), the smallest change that makes `G`
+/// invertible (docs/redundancy.md).
+pub fn pose_metric_for(robot: &Robot, length_scale: f64, lambda: f64) -> Metric {
+    let pose = Metric::pose(length_scale);
+    if robot.dof() > 6 {
+        pose.plus(
+            lambda,
+            MetricTerm::Joint(JointMetric::identity(robot.dof())),
+        )
+    } else {
+        pose
+    }
+}
+
+/// What a pose end does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseEndOptions {
+    /// A branch that the metric cannot reach is retried in `metric + lambda * joint` with this
+    /// `lambda` (`None`: no retry). Default [`DEFAULT_LAMBDA`].
+    pub regularization: Option<f64>,
+    /// Solve every inverse-kinematics branch, even those that cannot be the shortest (for a
+    /// table of all branches). Default `false`.
+    pub all_branches: bool,
+    /// Accept a pose exactly on a singularity (its branches are then planned in the
+    /// regularized metric). Default `false`: [`Error::SingularGoal`].
+    pub allow_singular_goal: bool,
+}
+
+impl Default for PoseEndOptions {
+    fn default() -> Self {
+        PoseEndOptions {
+            regularization: Some(DEFAULT_LAMBDA),
+            all_branches: false,
+            allow_singular_goal: false,
+        }
+    }
+}
+
+/// What a joint-limit violation along the sampled trajectory does.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LimitPolicy {
+    /// The plan fails with [`Error::LimitViolation`] (the first violation in time). Default.
+    #[default]
+    Enforce,
+    /// The plan succeeds; the first violation is kept in [`crate::planner::Plan::limit_violation`].
+    Report,
+}
+
+/// The options of a [`crate::planner::Planner`]. `PlanOptions::default()` is the command
+/// line's `geotraj plan` without flags: the default metric of the robot, 5 s, 1 kHz, the
+/// uniform time law, DOPRI5 at 1e-12, endpoint tolerance 1e-10 rad.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanOptions {
+    /// The metric; `None`: [`default_metric`] of the robot.
+    pub metric: Option<Metric>,
+    /// Duration `T` of the move (s).
+    pub duration: f64,
+    /// Sample rate (Hz): samples at `k / rate` and at `T`.
+    pub rate: f64,
+    /// The time law `s(t)`.
+    pub time_law: TimeLaw,
+    /// The integrator of shooting; a DOPRI5 tolerance is also the collocation's tolerance.
+    pub integrator: Integrator,
+    /// Largest accepted endpoint error `|q(1) - q1|_inf` (rad).
+    pub tolerance: f64,
+    /// Shooting, collocation or the library's choice.
+    pub method: BoundaryValueMethod,
+    /// Pose ends.
+    pub pose_end: PoseEndOptions,
+    /// Joint limits along the path.
+    pub limits: LimitPolicy,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            metric: None,
+            duration: 5.0,
+            rate: 1000.0,
+            time_law: TimeLaw::Uniform,
+            integrator: Integrator::default(),
+            tolerance: 1e-10,
+            method: BoundaryValueMethod::Auto,
+            pose_end: PoseEndOptions::default(),
+            limits: LimitPolicy::Enforce,
+        }
+    }
+}
+
+impl PlanOptions {
+    /// The metric of a move of `robot`: the given one, or [`default_metric`].
+    pub fn metric_for(&self, robot: &Robot) -> Metric {
+        self.metric.clone().unwrap_or_else(|| default_metric(robot))
+    }
+
+    /// Duration, rate and time law.
+    pub fn sampling(&self) -> SamplingOptions {
+        SamplingOptions {
+            duration: self.duration,
+            rate: self.rate,
+            time_law: self.time_law,
+        }
+    }
+
+    /// The boundary-value solver's options: the integrator's tolerance is also the
+    /// collocation's, so that both families solve to the same accuracy.
+    pub fn boundary_value(&self) -> BoundaryValueOptions {
+        let mut collocation = CollocationOptions::default();
+        if let Integrator::Dopri5(o) = self.integrator {
+            collocation.tolerance = o.rtol.min(o.atol);
+        }
+        BoundaryValueOptions {
+            integrator: self.integrator,
+            tolerance: self.tolerance,
+            method: self.method,
+            collocation,
+            ..Default::default()
+        }
+    }
+
+    /// Checks every option that does not depend on the robot, naming the first bad one.
+    pub fn validate(&self) -> Result<(), Error> {
+        check_duration(self.duration)?;
+        self.sampling().validate()?;
+        self.integrator.validate()?;
+        Error::require_positive(
+            "boundary-value tolerance",
+            "positive and finite",
+            self.tolerance,
+        )?;
+        if let Some(lambda) = self.pose_end.regularization {
+            Error::require_positive(
+                "regularization weight lambda",
+                "positive and finite",
+                lambda,
+            )?;
+        }
+        Ok(())
+    }
+}
