@@ -1,6 +1,5 @@
 //! The branch selection of a pose end, as the summary prints it.
 
-use crate::summary::describe_metric;
 use geotraj::goal::{BranchOutcome, MetricUsed, PoseGoalPlan};
 use std::fmt::Write as _;
 
@@ -8,7 +7,7 @@ fn metric_name(plan: &PoseGoalPlan, used: MetricUsed) -> String {
     match used {
         MetricUsed::Given => "given".into(),
         MetricUsed::Regularized => {
-            format!("regularized ({})", describe_metric(plan.metric_of(used)))
+            format!("regularized ({})", plan.metric_of(used))
         }
     }
 }

@@ -28,6 +28,23 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use values::{parse_joints, positive};
 
+/// The `--metric` grammar, printed after `plan --help` and `compare --help`.
+const METRIC_GRAMMAR: &str = "\
+The --metric grammar:
+  METRIC = TERM ('+' TERM)*        TERM = [WEIGHT '*'] NAME
+  NAME   = pose | joint | kinetic  (lower case, each at most once)
+  WEIGHT = a positive finite decimal: 0.1, 1e-3, 1e+3 (the '+' of an exponent belongs to the
+           number); spaces around terms, weights and names are ignored.
+  pose     |dP|^2 / L^2 + |dn|^2 + |do|^2 + |da|^2, L = --length-scale (m): the tool's
+           straight line at constant speed (the paper's metric)
+  joint    |qd|^2 (rad^2/s^2); its weight defaults to --lambda
+  kinetic  qd^T M(q) qd, twice the kinetic energy (J); needs every moving link's inertial
+  A weight multiplies its term's squared length, so it carries the units that make the terms
+  comparable (1/J for a kinetic term beside a pose term).
+  Examples: pose, kinetic, pose+joint, pose+0.01*joint, pose+1e-3*kinetic.
+  Errors: an empty term, a repeated name, a weight after its name, more than one '*', and a
+  weight that is not positive or rounds to 0 or infinity.";
+
 #[derive(Parser)]
 #[command(
     name = "geotraj",
@@ -116,6 +133,7 @@ enum Command {
         out: PathBuf,
     },
     /// Plan a geodesic trajectory between two joint configurations.
+    #[command(after_long_help = METRIC_GRAMMAR)]
     Plan {
         #[command(flatten)]
         robot: RobotArgs,
@@ -208,6 +226,7 @@ enum Command {
         seed: Option<String>,
     },
     /// The geodesic beside joint-space linear, joint-space quintic and Cartesian line + IK.
+    #[command(after_long_help = METRIC_GRAMMAR)]
     Compare {
         #[command(flatten)]
         robot: RobotArgs,

@@ -7,27 +7,6 @@ use geotraj::Robot;
 use std::fmt::Write as _;
 use std::time::Duration;
 
-/// A human description of a metric: `pose (L = 0.001 m) + 0.001 * joint`.
-pub fn describe_metric(metric: &Metric) -> String {
-    metric
-        .terms()
-        .iter()
-        .map(|t| {
-            let name = match &t.term {
-                MetricTerm::Pose(p) => format!("pose (L = {} m)", p.length_scale),
-                MetricTerm::Joint(_) => "joint".to_string(),
-                MetricTerm::Kinetic => "kinetic".to_string(),
-            };
-            if t.weight == 1.0 {
-                name
-            } else {
-                format!("{} * {name}", t.weight)
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(" + ")
-}
-
 /// What was solved, for the summary.
 pub struct PlanFacts<'a> {
     /// The robot.
@@ -77,7 +56,7 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         f.robot.name(),
         f.robot.dof()
     );
-    let _ = writeln!(s, "metric              {}", describe_metric(f.metric));
+    let _ = writeln!(s, "metric              {}", f.metric);
     match rep.method {
         SolvedBy::Shooting => {
             let _ = writeln!(s, "integrator          {}", f.integrator);

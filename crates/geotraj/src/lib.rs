@@ -31,3 +31,8 @@ pub mod trajectory;
 pub use error::{Error, RobotError, UrdfError};
 pub use linalg::{JointMatrix, JointVector, MAX_JOINTS};
 pub use robot::{Robot, RobotSpec};
+
+/// The README's Rust example, compiled and run as a doctest so that it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;

@@ -6,7 +6,6 @@
 use crate::error::CliError;
 use crate::planning::{describe_integrator, planning_error};
 use crate::plot::{write_figure, Figure, Panel, Series};
-use crate::summary::describe_metric;
 use geotraj::baselines::{
     cartesian_line, joint_linear, joint_quintic, sampled_path_length, CartesianLineOptions,
 };
@@ -67,7 +66,7 @@ pub fn compare(planner: &Planner, start: &[f64], goal: Endpoint) -> Result<Compa
     let goal = JointVector::from_slice(plan.goal()).expect("the robot's joint count");
     let goal_pose = goal_pose.unwrap_or_else(|| forward_kinematics(robot, &goal));
     let (duration, rate) = (options.duration, options.rate);
-    let metric = describe_metric(planner.metric());
+    let metric = planner.metric().to_string();
     let mut methods = vec![MethodRun {
         name: "geodesic",
         trajectory: Ok(plan.trajectory),

@@ -126,6 +126,26 @@ impl Metric {
     }
 }
 
+/// A human description: `pose (L = 0.001 m) + 0.001 * joint`.
+impl std::fmt::Display for Metric {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (k, t) in self.terms().iter().enumerate() {
+            if k > 0 {
+                f.write_str(" + ")?;
+            }
+            if t.weight != 1.0 {
+                write!(f, "{} * ", t.weight)?;
+            }
+            match &t.term {
+                MetricTerm::Pose(p) => write!(f, "pose (L = {} m)", p.length_scale)?,
+                MetricTerm::Joint(_) => f.write_str("joint")?,
+                MetricTerm::Kinetic => f.write_str("kinetic")?,
+            }
+        }
+        Ok(())
+    }
+}
+
 /// `G(q)` and `b(q, qd)` at one point of the tangent bundle.
 #[derive(Clone, Copy, Debug)]
 pub struct GeodesicTerms {
