@@ -6,7 +6,6 @@ mod branch_table;
 mod commands;
 mod error;
 mod figures;
-mod metric_spec;
 mod output;
 mod planning;
 mod plot;
@@ -366,7 +365,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             let rate = positive("--rate", rate)?;
             positive("--lambda", lambda)?;
             positive("--length-scale", length_scale)?;
-            let metric = metric_spec::parse_metric(&metric, robot.dof(), length_scale, lambda)?;
+            let metric = planning::metric_named(&metric, robot.dof(), length_scale, lambda)?;
             let options = PlanOptions {
                 metric: Some(metric),
                 duration,
@@ -439,7 +438,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 return Err(CliError::argument("--rk4-steps", "must be at least 1"));
             }
             let metric = match metric {
-                Some(text) => metric_spec::parse_metric(&text, robot.dof(), length_scale, lambda)?,
+                Some(text) => planning::metric_named(&text, robot.dof(), length_scale, lambda)?,
                 None => pose_metric_for(&robot, length_scale, lambda),
             };
             let options = PlanOptions {

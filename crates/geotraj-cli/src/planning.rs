@@ -75,3 +75,14 @@ pub fn planning_error(error: geotraj::Error, options: &PlanOptions) -> CliError 
         other => other.into(),
     }
 }
+
+/// The metric of `--metric TEXT` (see [`geotraj::metric::parse_metric`]).
+pub fn metric_named(
+    text: &str,
+    joints: usize,
+    length_scale: f64,
+    lambda: f64,
+) -> Result<geotraj::metric::Metric, CliError> {
+    geotraj::metric::parse_metric(text, joints, length_scale, lambda)
+        .map_err(|e| CliError::argument("--metric", e.to_string()))
+}

@@ -7,12 +7,14 @@ mod christoffel;
 mod joint;
 mod pose;
 mod residual;
+mod spec;
 
 pub use christoffel::{christoffel_symbols, metric_tensor_derivative, Christoffel};
 pub use joint::JointMetric;
 pub use pose::PoseMetric;
 pub(crate) use residual::geodesic_residual_pair;
 pub use residual::{geodesic_residual, ResidualGeometry};
+pub use spec::{parse_metric, MetricSpecError};
 
 use crate::dynamics::{
     add_composite_rigid_body, recursive_newton_euler, recursive_newton_euler_derivative,

@@ -1,7 +1,7 @@
-//! `--metric`: a sum of weighted terms, `TERM[+TERM...]` with `TERM = [WEIGHT*]NAME`.
+//! Metrics written as text: a sum of weighted terms, `TERM[+TERM...]` with `TERM = [WEIGHT*]NAME`.
 //!
-//! Names: `pose` (the paper's pose metric with `--length-scale L`), `joint` (identity joint
-//! metric; its weight defaults to `--lambda`), `kinetic` (the kinetic-energy metric `M(q)`).
+//! Names: `pose` (the paper's pose metric with length scale `L`), `joint` (identity joint
+//! metric; its weight defaults to `lambda`), `kinetic` (the kinetic-energy metric `M(q)`).
 //! Examples: `pose`, `joint`, `pose+joint`, `pose+0.01*joint`, `kinetic`, `pose+0.1*kinetic`.
 //! Units of the squared length `g(qd, qd)` of each term: pose `|dP|^2 / L^2 + |dR|_F^2`
 //! (dimensionless per s^2); joint `|qd|^2` (rad^2/s^2); kinetic `qd^T M qd` = twice the kinetic
@@ -13,68 +13,195 @@
 //! after a number's exponent marker belongs to the number, not the sum); each name appears at
 //! most once.
 
-use crate::error::CliError;
-use geotraj::metric::{JointMetric, Metric, MetricTerm, PoseMetric, WeightedTerm};
+use super::{JointMetric, Metric, MetricTerm, PoseMetric, WeightedTerm};
+use thiserror::Error;
 
 /// The term names, as listed in errors.
 const KNOWN: &str = "pose, joint, kinetic";
 
-/// Builds the metric of `text` for an `n`-joint robot.
+/// Why a metric text does not parse; each message names the term and says what to write.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum MetricSpecError {
+    /// Nothing but white space.
+    #[error("empty metric; give a sum of terms such as pose, kinetic or pose+0.01*joint")]
+    Empty,
+    /// A `+` with nothing on one side.
+    #[error("term {index} of {text:?} is empty: each '+' must join two terms")]
+    EmptyTerm {
+        /// 1-based index of the term.
+        index: usize,
+        /// The whole text.
+        text: String,
+    },
+    /// `2*3*kinetic`.
+    #[error(
+        "term {term:?} has more than one '*'; a term is NAME or WEIGHT*NAME (give one weight)"
+    )]
+    SeveralWeights {
+        /// The term.
+        term: String,
+    },
+    /// `*kinetic`.
+    #[error("term {term:?} has no weight before '*'")]
+    MissingWeight {
+        /// The term.
+        term: String,
+    },
+    /// `0.1*`.
+    #[error("term {term:?} has a weight but no name after '*'; known terms: {KNOWN}")]
+    MissingName {
+        /// The term.
+        term: String,
+    },
+    /// `kinetic*0.1`.
+    #[error("term {term:?}: the weight goes before the name, as in {weight}*{name}")]
+    WeightAfterName {
+        /// The term.
+        term: String,
+        /// Its name.
+        name: String,
+        /// Its weight, as written.
+        weight: String,
+    },
+    /// `2e+3` alone.
+    #[error(
+        "term {name:?} is a number without a name; a weighted term is WEIGHT*NAME, as in \
+         {name}*kinetic"
+    )]
+    NumberWithoutName {
+        /// The number, as written.
+        name: String,
+    },
+    /// `KINETIC`.
+    #[error("unknown term {name:?}; term names are lower case: {}", name.to_ascii_lowercase())]
+    UpperCaseName {
+        /// The name, as written.
+        name: String,
+    },
+    /// Not one of the names.
+    #[error("unknown term {name:?}; known terms: {KNOWN}")]
+    UnknownName {
+        /// The name, as written.
+        name: String,
+    },
+    /// A name given twice.
+    #[error("term {name} appears twice; give one weight")]
+    Repeated {
+        /// The name.
+        name: String,
+    },
+    /// `x*kinetic`.
+    #[error("weight {text:?} of {name} is not a number")]
+    NotANumber {
+        /// The term's name.
+        name: String,
+        /// The weight, as written.
+        text: String,
+    },
+    /// `nan*kinetic`, `inf*kinetic`.
+    #[error("weight of {name} is {text}; a weight must be a positive finite number")]
+    NotFinite {
+        /// The term's name.
+        name: String,
+        /// The weight, as written.
+        text: String,
+    },
+    /// A numeral that rounds to infinity.
+    #[error(
+        "weight {text} of {name} is too large to represent (overflows to infinity); a weight \
+         must be at most {:e}",
+        f64::MAX
+    )]
+    Overflow {
+        /// The term's name.
+        name: String,
+        /// The weight, as written.
+        text: String,
+    },
+    /// A numeral with non-zero digits that rounds to 0.
+    #[error(
+        "weight {text} of {name} is too small to represent (underflows to 0); a weight must be \
+         at least {:e}",
+        f64::from_bits(1)
+    )]
+    Underflow {
+        /// The term's name.
+        name: String,
+        /// The weight, as written.
+        text: String,
+    },
+    /// Zero or negative.
+    #[error("weight of {name} must be positive, got {text}")]
+    NotPositive {
+        /// The term's name.
+        name: String,
+        /// The weight, as written.
+        text: String,
+    },
+    /// A default weight (the `lambda` of `joint`) that is not positive and finite.
+    #[error("weight of {name} must be positive and finite, got {weight}")]
+    BadDefaultWeight {
+        /// The term's name.
+        name: String,
+        /// The weight.
+        weight: f64,
+    },
+}
+
+/// The metric of `text` for an `n`-joint robot: `pose` with length scale `length_scale` (m),
+/// `joint` (identity) with default weight `lambda`, `kinetic`.
 pub fn parse_metric(
     text: &str,
     n: usize,
     length_scale: f64,
     lambda: f64,
-) -> Result<Metric, CliError> {
-    let error = |message: String| CliError::argument("--metric", message);
+) -> Result<Metric, MetricSpecError> {
     if text.trim().is_empty() {
-        return Err(error(
-            "empty metric; give a sum of terms such as pose, kinetic or pose+0.01*joint".into(),
-        ));
+        return Err(MetricSpecError::Empty);
     }
     let mut terms = Vec::new();
     let mut seen: Vec<&str> = Vec::new();
     for (index, raw) in split_terms(text).into_iter().enumerate() {
         let item = raw.trim();
+        let term = || item.to_string();
         if item.is_empty() {
-            return Err(error(format!(
-                "term {} of {text:?} is empty: each '+' must join two terms",
-                index + 1
-            )));
+            return Err(MetricSpecError::EmptyTerm {
+                index: index + 1,
+                text: text.to_string(),
+            });
         }
         let (weight_text, name) = match item.split_once('*') {
             Some((_, rest)) if rest.contains('*') => {
-                return Err(error(format!(
-                    "term {item:?} has more than one '*'; a term is NAME or WEIGHT*NAME \
-                     (give one weight)"
-                )))
+                return Err(MetricSpecError::SeveralWeights { term: term() })
             }
             Some((w, name)) => (Some(w.trim()), name.trim()),
             None => (None, item),
         };
         if let Some(w) = weight_text {
             if w.is_empty() {
-                return Err(error(format!("term {item:?} has no weight before '*'")));
+                return Err(MetricSpecError::MissingWeight { term: term() });
             }
             if name.is_empty() {
-                return Err(error(format!(
-                    "term {item:?} has a weight but no name after '*'; known terms: {KNOWN}"
-                )));
+                return Err(MetricSpecError::MissingName { term: term() });
             }
             if is_name(w) && name.parse::<f64>().is_ok() {
-                return Err(error(format!(
-                    "term {item:?}: the weight goes before the name, as in {name}*{w}"
-                )));
+                return Err(MetricSpecError::WeightAfterName {
+                    term: term(),
+                    name: w.to_string(),
+                    weight: name.to_string(),
+                });
             }
         }
-        let (default_weight, term) = match name {
+        let (default_weight, metric_term) = match name {
             "pose" => (1.0, MetricTerm::Pose(PoseMetric { length_scale })),
             "joint" => (lambda, MetricTerm::Joint(JointMetric::identity(n))),
             "kinetic" => (1.0, MetricTerm::Kinetic),
-            other => return Err(error(unknown_term(other))),
+            other => return Err(unknown_term(other)),
         };
         if seen.contains(&name) {
-            return Err(error(format!("term {name} appears twice; give one weight")));
+            return Err(MetricSpecError::Repeated {
+                name: name.to_string(),
+            });
         }
         seen.push(name);
         let weight = match weight_text {
@@ -82,12 +209,16 @@ pub fn parse_metric(
             None => default_weight,
         };
         if !(weight > 0.0 && weight.is_finite()) {
-            // Only a default weight (--lambda, checked before) can get here.
-            return Err(error(format!(
-                "weight of {name} must be positive and finite, got {weight}"
-            )));
+            // Only a default weight can get here.
+            return Err(MetricSpecError::BadDefaultWeight {
+                name: name.to_string(),
+                weight,
+            });
         }
-        terms.push(WeightedTerm { weight, term });
+        terms.push(WeightedTerm {
+            weight,
+            term: metric_term,
+        });
     }
     Ok(Metric::from_terms(terms))
 }
@@ -124,58 +255,41 @@ fn is_name(text: &str) -> bool {
     matches!(text, "pose" | "joint" | "kinetic")
 }
 
-/// The message for a name that is not a term: a hint for a number without a name and for the
-/// wrong case.
-fn unknown_term(name: &str) -> String {
+/// The error for a name that is not a term: a number without a name and the wrong case get
+/// their own.
+fn unknown_term(name: &str) -> MetricSpecError {
+    let name = name.to_string();
     if name.parse::<f64>().is_ok() {
-        return format!(
-            "term {name:?} is a number without a name; a weighted term is WEIGHT*NAME, as in \
-             {name}*kinetic"
-        );
+        MetricSpecError::NumberWithoutName { name }
+    } else if is_name(&name.to_ascii_lowercase()) {
+        MetricSpecError::UpperCaseName { name }
+    } else {
+        MetricSpecError::UnknownName { name }
     }
-    let lower = name.to_ascii_lowercase();
-    if is_name(&lower) {
-        return format!("unknown term {name:?}; term names are lower case: {lower}");
-    }
-    format!("unknown term {name:?}; known terms: {KNOWN}")
 }
 
 /// The weight `text` of term `name`: a positive finite number. A numeral that rounds to 0 or to
 /// infinity is named as too small or too large to represent, not as "0" or "inf".
-fn parse_weight(text: &str, name: &str) -> Result<f64, CliError> {
-    let error = |message: String| CliError::argument("--metric", message);
-    let w: f64 = text
-        .parse()
-        .map_err(|_| error(format!("weight {text:?} of {name} is not a number")))?;
+fn parse_weight(text: &str, name: &str) -> Result<f64, MetricSpecError> {
+    let (name, text_owned) = (name.to_string(), text.to_string());
+    let w: f64 = text.parse().map_err(|_| MetricSpecError::NotANumber {
+        name: name.clone(),
+        text: text_owned.clone(),
+    })?;
     let numeral = text.chars().any(|c| c.is_ascii_digit());
     let negative = text.starts_with('-');
-    if w.is_nan() {
-        return Err(error(format!(
-            "weight of {name} is {text}; a weight must be a positive finite number"
-        )));
+    let (name, text) = (name, text_owned);
+    if w.is_nan() || (w.is_infinite() && !negative && !numeral) {
+        return Err(MetricSpecError::NotFinite { name, text });
     }
     if w.is_infinite() && !negative {
-        return Err(error(if numeral {
-            format!(
-                "weight {text} of {name} is too large to represent (overflows to infinity); a \
-                 weight must be at most {:e}",
-                f64::MAX
-            )
-        } else {
-            format!("weight of {name} is {text}; a weight must be a positive finite number")
-        }));
+        return Err(MetricSpecError::Overflow { name, text });
     }
-    if w == 0.0 && !negative && has_nonzero_mantissa(text) {
-        return Err(error(format!(
-            "weight {text} of {name} is too small to represent (underflows to 0); a weight must \
-             be at least {:e}",
-            f64::from_bits(1)
-        )));
+    if w == 0.0 && !negative && has_nonzero_mantissa(&text) {
+        return Err(MetricSpecError::Underflow { name, text });
     }
     if w <= 0.0 {
-        return Err(error(format!(
-            "weight of {name} must be positive, got {text}"
-        )));
+        return Err(MetricSpecError::NotPositive { name, text });
     }
     Ok(w)
 }
@@ -314,9 +428,17 @@ mod tests {
         ];
         for (text, expected) in cases {
             let e = error(text);
-            assert!(e.starts_with("--metric: "), "{text:?}: {e}");
             assert!(e.contains(expected), "{text:?}: {e}");
         }
+        // The default weight (lambda) is checked too.
+        let e = parse_metric("pose+joint", 7, L, 0.0).unwrap_err();
+        assert_eq!(
+            e,
+            MetricSpecError::BadDefaultWeight {
+                name: "joint".into(),
+                weight: 0.0
+            }
+        );
     }
 
     #[test]
