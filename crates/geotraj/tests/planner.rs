@@ -129,6 +129,13 @@ fn a_pose_start_is_the_reversed_pose_goal() {
         .fold(0.0, f64::max);
     assert!(gap < 1e-9, "the chosen start is Table 3's start: {gap}");
     assert_eq!(plan.goal(), &TABLE3_GOAL[..]);
+    let mut outside = TABLE3_GOAL;
+    outside[1] = -3.5;
+    let e = planner.plan(pose, outside).unwrap_err();
+    assert!(
+        matches!(&e, Error::OutsideLimits { what, joint: 2, .. } if what == "goal"),
+        "the goal of a pose start is named as the goal: {e}"
+    );
     let e = planner.plan(pose, pose).unwrap_err();
     assert!(matches!(e, Error::PoseAtBothEnds), "{e}");
     assert!(

@@ -98,7 +98,7 @@ impl<'a> Planner<'a> {
             }
             (Endpoint::Joints(a), Endpoint::Pose(pose)) => {
                 let t0 = Instant::now();
-                let selection = self.select_branch(&a, &pose)?;
+                let selection = self.select_branch("start", &a, &pose)?;
                 let solve_time = t0.elapsed();
                 self.finish(
                     selection.geodesic().clone(),
@@ -111,7 +111,7 @@ impl<'a> Planner<'a> {
                 // The geodesic from the goal to each branch of the start pose is the move's
                 // path reversed: the shortest of them chooses the start.
                 let t0 = Instant::now();
-                let selection = self.select_branch(&b, &pose)?;
+                let selection = self.select_branch("goal", &b, &pose)?;
                 let start = selection.goal().to_vec();
                 let metric = selection.chosen_metric().clone();
                 let geodesic = solve_geodesic(
@@ -148,9 +148,15 @@ impl<'a> Planner<'a> {
         Ok((geodesic, t0.elapsed()))
     }
 
-    /// The branch of `pose` at the end of the shortest geodesic from `q`.
-    fn select_branch(&self, q: &[f64], pose: &IsometryMatrix3<f64>) -> Result<PoseGoalPlan, Error> {
-        self.robot.check_configuration("start", q)?;
+    /// The branch of `pose` at the end of the shortest geodesic from `q`, the move's end named
+    /// `what` (checked against the limits).
+    fn select_branch(
+        &self,
+        what: &str,
+        q: &[f64],
+        pose: &IsometryMatrix3<f64>,
+    ) -> Result<PoseGoalPlan, Error> {
+        self.robot.check_configuration(what, q)?;
         let p = &self.options.pose_end;
         let options = GoalOptions {
             boundary_value: self.options.boundary_value(),

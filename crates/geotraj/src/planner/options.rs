@@ -5,7 +5,7 @@ use crate::error::Error;
 use crate::geodesic::{BoundaryValueMethod, BoundaryValueOptions, CollocationOptions, Integrator};
 use crate::metric::{JointMetric, Metric, MetricTerm};
 use crate::robot::Robot;
-use crate::time_law::{check_duration, TimeLaw};
+use crate::time_law::TimeLaw;
 use crate::trajectory::SamplingOptions;
 
 /// Default length scale `L` of the pose metric (m): positions count in millimetres, the paper's
@@ -149,7 +149,6 @@ impl PlanOptions {
 
     /// Checks every option that does not depend on the robot, naming the first bad one.
     pub fn validate(&self) -> Result<(), Error> {
-        check_duration(self.duration)?;
         self.sampling().validate()?;
         self.integrator.validate()?;
         Error::require_positive(
