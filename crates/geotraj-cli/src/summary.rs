@@ -59,7 +59,7 @@ pub fn plan_summary(f: &PlanFacts) -> String {
     let names = &traj.joint_names;
     let rep = &f.geodesic.report;
     let guess = match rep.guess {
-        GuessUsed::ClosedForm => "closed-form start (design.md section 4)".to_string(),
+        GuessUsed::ClosedForm => "closed-form start (docs/design.md section 4)".to_string(),
         GuessUsed::JointLine => match &rep.guess_failure {
             Some(e) => format!("joint-line start; the closed-form start failed: {e}"),
             None => "joint-line start".to_string(),

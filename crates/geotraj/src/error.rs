@@ -348,7 +348,7 @@ pub enum Error {
         tool_position: [f64; 3],
         /// Smallest singular value of `W^{1/2} J` there.
         sigma_min: f64,
-        /// True when the path was the straight tool line (the closed-form start of design.md
+        /// True when the path was the straight tool line (the closed-form start of docs/design.md
         /// section 4), false for a later shooting attempt.
         straight_line: bool,
         /// True when the metric has a joint term.

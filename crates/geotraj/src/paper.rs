@@ -1,6 +1,6 @@
 //! The paper's example data (Kawasaki RS06L), as printed, for reproduction and tests.
 //!
-//! Tables 2 and 3 of the paper; Table 2 is in mm. `shared/paper/ERRATA.md` lists which printed
+//! Tables 2 and 3 of the paper; Table 2 is in mm. `docs/paper-errata.md` lists which printed
 //! entries are wrong: [`TABLE2_ERRATA`] marks them.
 
 /// Table 3, t = 0: joint values (rad).
@@ -39,8 +39,8 @@ pub const TABLE2_GOAL: PrintedPose = PrintedPose {
     a: [0.10437, -0.30897, -0.94532],
 };
 
-/// A printed Table 2 entry that ERRATA.md found wrong: (end: 0 start / 1 goal, vector name,
-/// component 0..3, the reason).
+/// A printed Table 2 entry that docs/paper-errata.md lists as wrong: (end: 0 start / 1 goal,
+/// vector name, component 0..3, the reason).
 pub const TABLE2_ERRATA: &[(usize, &str, usize, &str)] = &[
     (0, "n", 0, "copy error: the digits of p_z at t = 5 s"),
     (
@@ -69,7 +69,7 @@ pub const TABLE2_ERRATA: &[(usize, &str, usize, &str)] = &[
     ),
 ];
 
-/// The reason a Table 2 entry is wrong, if ERRATA.md says it is.
+/// The reason a Table 2 entry is wrong, if docs/paper-errata.md lists it.
 pub fn table2_erratum(end: usize, vector: &str, component: usize) -> Option<&'static str> {
     TABLE2_ERRATA
         .iter()

@@ -2,7 +2,7 @@
 //!
 //! A geodesic has constant metric speed; the paper traverses it uniformly. A rest-to-rest law
 //! reparameterizes the same path so that the motion starts and stops at zero velocity
-//! (design.md section 5); the tool still follows the same straight line.
+//! (docs/design.md section 6); the tool still follows the same straight line.
 
 use crate::error::Error;
 

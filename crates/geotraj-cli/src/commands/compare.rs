@@ -235,7 +235,8 @@ pub fn comparison_table(robot: &Robot, metric: &Metric, c: &Comparison) -> Strin
         let _ = writeln!(
             s,
             "geodesic vs Cartesian line+IK: largest joint difference at the samples {gap:.3e} rad \
-             (the pose-metric geodesic is the straight line at constant speed, design.md section 4)"
+             (the pose-metric geodesic is the straight line at constant speed, \
+             docs/design.md section 4)"
         );
     }
     s

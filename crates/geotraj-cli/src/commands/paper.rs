@@ -20,7 +20,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// Table 2 recomputed from Table 3 by forward kinematics, beside the printed values, with the
-/// entries ERRATA.md lists marked.
+/// entries docs/paper-errata.md lists marked.
 pub fn table2(robot: &Robot) -> String {
     let mut s = String::from(
         "Table 2 recomputed from Table 3 (forward kinematics, alpha_5 = -90 deg; p in mm)\n\

@@ -14,7 +14,7 @@
 //! stencils are one-sided.
 //!
 //! With the uniform time law this is the motion of the pose-metric geodesic of a regular
-//! 6-joint move (design.md section 4): at the samples the two agree to the inverse
+//! 6-joint move (docs/design.md section 4): at the samples the two agree to the inverse
 //! kinematics' tolerance.
 
 use super::finite_differences::differentiate;

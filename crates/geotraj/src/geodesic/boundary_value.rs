@@ -16,7 +16,7 @@ use crate::robot::Robot;
 /// Where Newton starts.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum InitialGuess {
-    /// The closed form of design.md section 4 (falls back to the joint line if it fails).
+    /// The closed form of docs/design.md section 4 (falls back to the joint line if it fails).
     ClosedForm,
     /// `v0 = q1 - q0` (the naive start).
     JointLine,
@@ -154,7 +154,7 @@ pub struct Geodesic {
 /// there is one, then from the usual starts. The report says which.
 ///
 /// The first integration from the closed-form start follows the straight tool line
-/// (design.md section 4), so it doubles as the scan of that line for singularities: when it
+/// (docs/design.md section 4), so it doubles as the scan of that line for singularities: when it
 /// stops (runaway joint speed or singular `G`) and the solve then fails, the error is an
 /// [`Error::Singularity`] naming the singularity where the straight line stopped.
 ///

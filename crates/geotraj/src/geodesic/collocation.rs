@@ -423,7 +423,7 @@ const METRIC_DEGREE: usize = 4;
 /// The same for the first samples, along the joint line: the first step moves the path far
 /// from them (see [`REFRESH_DISTANCE`]), and a cubic through them preconditions that step as
 /// well as a quartic (measured: the same iterations on the Panda's move and one evaluation
-/// fewer; over 30 random moves on each shared URDF, 2 to 4 fewer evaluations on average).
+/// fewer; over 30 random moves on each vendored URDF, 2 to 4 fewer evaluations on average).
 /// Degree 2 saved one more on the Panda but lost a KR16 move to the shooting fallback.
 const FIRST_METRIC_DEGREE: usize = 3;
 

@@ -4,7 +4,7 @@
 //! Why: the preconditioned collocation iteration ([`super::collocation`]) starts from the
 //! joint line and freezes the velocity coupling at the middle of the path. On long moves
 //! (joints travelling 2 to 4 rad between independent configurations) it does not contract,
-//! and shooting from the joint line's velocity stalls too: on 30 such moves per shared URDF,
+//! and shooting from the joint line's velocity stalls too: on 30 such moves per vendored URDF,
 //! 20 to 26 of 30 were solved before this module, 3 to 11 of those only by shooting
 //! (`cargo run --release -p geotraj --example survey -- far`). Newton's method on the
 //! collocation equations ([`super::collocation_newton`]) keeps the coupling at every node, but

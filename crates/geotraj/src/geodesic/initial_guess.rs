@@ -6,7 +6,7 @@ use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::{geodesic_acceleration, metric_tensor, solve_metric, Metric, MetricTerm};
 use crate::robot::Robot;
 
-/// The closed-form start of design.md section 4: the joint velocity that moves the tool along
+/// The closed-form start of docs/design.md section 4: the joint velocity that moves the tool along
 /// the straight line with constant angular velocity,
 /// `v0 = argmin |J v - xi|_W^2 + sum_k w_k |v - (q1 - q0)|_{G_k}^2` over the joint and kinetic
 /// terms `G_k` (`K` or `M(q0)`) with the unit-path twist

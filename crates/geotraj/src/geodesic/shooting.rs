@@ -1,5 +1,5 @@
 //! The boundary-value problem: the geodesic from `q0` (s = 0) to `q1` (s = 1), by single
-//! shooting on the initial velocity with damped Newton steps (design.md section 5).
+//! shooting on the initial velocity with damped Newton steps (docs/design.md section 5).
 //!
 //! `F(v0) = q(1; q0, v0) - q1 = 0`. The sensitivity `dF/dv0` comes from forward differences of
 //! the shooting map on a frozen coarse step sequence ([`super::sensitivity`]), kept up to date

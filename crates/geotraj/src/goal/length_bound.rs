@@ -10,7 +10,7 @@
 //! line times rotation about a fixed axis is the geodesic of that product metric); the joint
 //! part is at least the straight-line length `sqrt((q1 - q0)^T K (q1 - q0))`. So
 //! `L >= sqrt(wl |dp|^2 + wa theta^2 + dq^T K dq)`, with equality for the pose-metric geodesic
-//! of a regular 6-joint move (design.md section 4) and for the joint metric.
+//! of a regular 6-joint move (docs/design.md section 4) and for the joint metric.
 
 use crate::kinematics::forward_kinematics;
 use crate::metric::{Metric, MetricTerm};

@@ -18,7 +18,7 @@
 //! bound already exceeds the length of a solved one (in both metrics) is skipped: it cannot
 //! be shorter. For a 6-joint arm away from singularities the pose-metric geodesic to the
 //! start's own branch has exactly the bound's length (the tool moves on the straight line,
-//! design.md section 4), so it is found first and every other branch is skipped.
+//! docs/design.md section 4), so it is found first and every other branch is skipped.
 
 mod branch_selection;
 mod candidates;

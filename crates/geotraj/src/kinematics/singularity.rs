@@ -2,8 +2,8 @@
 //! singularity it is.
 //!
 //! - [`weighted_singular_values`]: the singular values of `W^{1/2} J` with the pose metric's
-//!   `W = diag(wl I, wa I)` (design.md section 3), whose squares are the non-zero eigenvalues of
-//!   the pose part `J^T W J` of `G` (eq. 11). The smallest of the first `min(n, 6)` bounds the
+//!   `W = diag(wl I, wa I)` (docs/design.md section 3), whose squares are the non-zero
+//!   eigenvalues of the pose part `J^T W J` of `G` (eq. 11). The smallest of the first `min(n, 6)` bounds the
 //!   joint speed the pose metric needs for a tool motion: `|qd| <= |J qd|_W / sigma_min`.
 //!   Computed as the SVD of the fixed `MAX_JOINTS` x 6 matrix `(W^{1/2} J)^T` padded with zero rows
 //!   (zero rows change no singular value); no heap.

@@ -1,6 +1,6 @@
 //! A constant joint-space metric `G = K` (diagonal), `b = 0`: straight lines in joint space.
 //! Added with a small weight to the pose metric it keeps `G` invertible at singularities and for
-//! arms with more than 6 joints (design.md section 3).
+//! arms with more than 6 joints (docs/design.md section 3).
 
 use crate::error::Error;
 use crate::linalg::JointVector;

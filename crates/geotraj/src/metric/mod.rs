@@ -1,4 +1,4 @@
-//! Riemannian metrics on joint space, in the one form of design.md section 3: at `(q, qd)` a
+//! Riemannian metrics on joint space, in the one form of docs/design.md section 3: at `(q, qd)` a
 //! metric supplies `G(q)` (eq. 11) and `b(q, qd) = G Gamma(qd, qd)` (eq. 5 multiplied by `G`),
 //! so that the geodesic equation reads `G qdd + b = 0` and needs one Cholesky solve, no
 //! Christoffel tensor. Sums of metrics add both.
@@ -328,7 +328,7 @@ pub fn metric_tensor(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
     without_pose(robot, metric, q, |_, _| ()).0
 }
 
-/// `G(q)` and `b(q, qd)`; for the pose term `b = J^T W Jdot qd` (design.md section 3), for the
+/// `G(q)` and `b(q, qd)`; for the pose term `b = J^T W Jdot qd` (docs/design.md section 3), for the
 /// joint term `b = 0`. Allocates nothing.
 ///
 /// # Panics

@@ -2,14 +2,15 @@
 //!
 //! With `R = [n o a]`, `|dR|_F^2 = 2 |w|^2`, so in joint coordinates (eq. 11)
 //! `G = J_v^T J_v / L^2 + 2 J_w^T J_w = J^T W J` with `W = diag(I / L^2, 2 I)`.
-//! The geodesic term of design.md section 3 is `b = J^T W Jdot qd`, so that `G qdd + b = J^T W A`
-//! with `A = J qdd + Jdot qd` the tool acceleration: the geodesic equation (5) multiplied by `G`.
+//! The geodesic term of docs/design.md section 3 is `b = J^T W Jdot qd`, so that
+//! `G qdd + b = J^T W A` with `A = J qdd + Jdot qd` the tool acceleration: the geodesic
+//! equation (5) multiplied by `G`.
 
 use crate::error::Error;
 
 /// The pose metric with position length scale `L` (m): position differences are measured in
 /// units of `L`. The paper works in mm, which is `L = 1e-3`. For a non-singular 6-joint arm the
-/// geodesic does not depend on `L` (design.md section 4).
+/// geodesic does not depend on `L` (docs/design.md section 4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PoseMetric {
     /// Position length scale `L` (m), positive.

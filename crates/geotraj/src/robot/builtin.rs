@@ -80,7 +80,7 @@ pub fn builtin_robot(name: &str) -> Option<Robot> {
 ///
 /// The printed last twist `alpha_5 = +90 deg` does not reproduce the paper's Table 2
 /// orientation; `alpha_5 = -90 deg` (the usual spherical wrist) does, so it is used here
-/// (see `shared/paper/ERRATA.md`). The paper gives no joint limits, and its DH zero differs
+/// (see `docs/paper-errata.md`). The paper gives no joint limits, and its DH zero differs
 /// from the controller's, so the datasheet ranges cannot be applied without an offset that the
 /// paper does not give: every joint is limited to [-pi, pi] here.
 pub fn rs06l() -> Robot {
@@ -109,8 +109,8 @@ pub fn rs06l() -> Robot {
     robot_from_dh(
         "rs06l",
         "Kawasaki RS06L as modelled in the paper (Table 1: modified DH, a2 = 650 mm, \
-         d4 = 900 mm), with alpha_5 = -90 deg per ERRATA.md; limits [-pi, pi] (none published \
-         for the paper's DH zero)",
+         d4 = 900 mm), with alpha_5 = -90 deg per docs/paper-errata.md; limits [-pi, pi] \
+         (none published for the paper's DH zero)",
         DhConvention::Modified,
         &rows,
         IsometryMatrix3::identity(),

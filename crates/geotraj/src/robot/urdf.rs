@@ -670,15 +670,12 @@ impl UrdfTree {
     }
 }
 
-/// The Franka Panda of `shared/robots/panda.urdf` (beside the checkout), to its flange
+/// The Franka Panda of `tests/data/robots/panda.urdf` (vendored in this crate), to its flange
 /// `panda_link8`: the tests' real 7-joint arm.
 #[cfg(test)]
 pub(crate) fn shared_panda() -> crate::Robot {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/robots/panda.urdf"
-    );
-    let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/panda.urdf");
+    let text = std::fs::read_to_string(path).expect("tests/data/robots/panda.urdf");
     robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
 }
 

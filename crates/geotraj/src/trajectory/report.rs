@@ -6,7 +6,7 @@ use crate::robot::Robot;
 use nalgebra::{Rotation3, Vector3};
 
 /// How far the tool strays from the straight line with uniformly turning orientation of
-/// design.md section 4: `p*(s) = p0 + s (p1 - p0)`, `R*(s) = exp(s log(R1 R0^T)) R0`.
+/// docs/design.md section 4: `p*(s) = p0 + s (p1 - p0)`, `R*(s) = exp(s log(R1 R0^T)) R0`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CartesianDeviation {
     /// Largest distance of the tool position from the segment `p0 p1` (m): the path's shape.
