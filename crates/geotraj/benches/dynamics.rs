@@ -1,6 +1,6 @@
 //! `cargo bench --bench dynamics`: M(q) (returned, and written into a buffer), C(q, qd) qd and
 //! the kinetic-energy boundary-value solve (collocation, the default, and shooting) on the Panda
-//! of `shared/robots/panda.urdf`; before and after them, the core's clock (on x86-64).
+//! of `tests/data/robots/panda.urdf`; before and after them, the core's clock (on x86-64).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::dynamics::{coriolis_vector, mass_matrix, mass_matrix_to};
@@ -13,18 +13,15 @@ use geotraj::robot::urdf::robot_from_urdf;
 use std::hint::black_box;
 
 fn panda() -> geotraj::Robot {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/robots/panda.urdf"
-    );
-    let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf beside the checkout");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/panda.urdf");
+    let text = std::fs::read_to_string(path).expect("tests/data/robots/panda.urdf");
     robot_from_urdf(&text, None, Some("panda_link8")).unwrap()
 }
 
 /// 1000 additions, each on the result of the one before: one cycle each on every x86-64 core,
-/// so that `1000 / t` (t in ns) is the clock in GHz the other benchmarks ran at. This machine's
-/// clock moves between runs and within them (2.0-2.3 GHz in its slow phases), and figures in
-/// cycles compare across them.
+/// so that `1000 / t` (t in ns) is the clock in GHz the other benchmarks ran at. A shared
+/// machine's clock can move between runs and within them; figures in cycles compare across
+/// them.
 #[cfg(target_arch = "x86_64")]
 fn dependent_additions(mut x: u64) -> u64 {
     for _ in 0..125 {

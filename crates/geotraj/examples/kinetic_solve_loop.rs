@@ -1,8 +1,8 @@
 //! The Panda's kinetic-energy boundary-value solve of `benches/dynamics.rs`, `N` times in one
 //! loop (default 500): prints the solve's report and the mean time per solve. Short runs of two
-//! checkouts, alternated, compare their speed where criterion's longer runs straddle this
-//! machine's quick and slow phases; under callgrind, the difference between two counts of `N`
-//! is the marginal cost of a solve.
+//! checkouts, alternated, compare their speed where criterion's longer runs straddle a shared
+//! machine's quick and slow phases; the difference between the times of two counts of `N` is
+//! the marginal cost of a solve.
 //!
 //! `cargo run --release -p geotraj --example kinetic_solve_loop -- 500`
 
@@ -12,11 +12,8 @@ use geotraj::robot::urdf::robot_from_urdf;
 use std::hint::black_box;
 
 fn main() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/robots/panda.urdf"
-    );
-    let text = std::fs::read_to_string(path).expect("shared/robots/panda.urdf beside the checkout");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/panda.urdf");
+    let text = std::fs::read_to_string(path).expect("tests/data/robots/panda.urdf");
     let robot = robot_from_urdf(&text, None, Some("panda_link8")).expect("the Panda loads");
     let q0 = [0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.5];
     let q1 = [0.5, -0.2, 0.3, -1.8, 0.2, 1.8, 0.8];

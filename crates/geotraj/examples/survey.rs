@@ -1,5 +1,5 @@
 //! The kinetic-energy boundary-value solve on 30 seeded random moves (up to 1 rad per joint,
-//! inside the limits) for each URDF of `../shared/robots/`: how many fall back from collocation
+//! inside the limits) for each URDF of `tests/data/robots/`: how many fall back from collocation
 //! to shooting, and the mean evaluations, iterations and final degree of the rest.
 //!
 //! With `-- far`, each goal is drawn independently of its start inside the same limits (moves
@@ -24,7 +24,7 @@ fn main() {
     ];
     let verbose = std::env::var_os("VERBOSE").is_some();
     let far = std::env::args().nth(1).as_deref() == Some("far");
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/robots/");
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/");
     for (file, tip) in arms {
         let robot = match std::fs::read_to_string(format!("{dir}{file}"))
             .map_err(|e| e.to_string())
