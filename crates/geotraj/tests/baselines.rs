@@ -1,12 +1,12 @@
 //! The traditional methods against the geodesic on the paper's move: the joint-space methods
-//! leave the straight line by centimetres, the Cartesian line + IK is the geodesic (design.md
+//! leave the straight line by centimetres, the Cartesian line + IK is the geodesic (docs/design.md
 //! section 4), and each baseline's own numbers are checked against closed forms.
 
 use geotraj::baselines::{
     cartesian_line, joint_linear, joint_quintic, sampled_path_length, CartesianLineOptions,
 };
 use geotraj::error::LineBreak;
-use geotraj::geodesic::{path_length, solve_geodesic, Guards};
+use geotraj::geodesic::{path_length, Guards};
 use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::Metric;
 use geotraj::paper::{DURATION, TABLE3_GOAL, TABLE3_START};
@@ -17,17 +17,15 @@ use geotraj::trajectory::{
 use geotraj::Error;
 use nalgebra::{IsometryMatrix3, Translation3};
 
+mod common;
+use common::{paper_move, PaperMove};
+
 fn geodesic_trajectory(rate: f64) -> Trajectory {
-    let robot = rs06l();
-    let metric = Metric::pose(1e-3);
-    let g = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &Default::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        robot,
+        metric,
+        geodesic: g,
+    } = paper_move();
     sample_trajectory(
         &robot,
         &metric,
@@ -138,16 +136,11 @@ fn the_cartesian_lines_finite_differences_approach_the_geodesics_derivatives() {
 
 #[test]
 fn sampled_length_matches_the_quadrature_and_the_joint_metric_closed_form() {
-    let robot = rs06l();
-    let metric = Metric::pose(1e-3);
-    let g = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &Default::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        robot,
+        metric,
+        geodesic: g,
+    } = paper_move();
     let traj = sample_trajectory(
         &robot,
         &metric,

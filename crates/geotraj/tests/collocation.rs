@@ -1,5 +1,5 @@
 //! The collocation solver held against shooting (an independent algorithm: adaptive DOPRI5
-//! integration and Newton on the initial velocity) on the real URDFs of `shared/robots`, its
+//! integration and Newton on the initial velocity) on the real URDFs of `tests/data/robots`, its
 //! exact special case (the joint metric), its residual against `G a + b`, and its failures.
 
 use geotraj::geodesic::{
@@ -8,17 +8,12 @@ use geotraj::geodesic::{
 use geotraj::metric::{
     geodesic_residual, geodesic_terms, JointMetric, Metric, MetricTerm, ResidualGeometry,
 };
-use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::{Error, JointVector, Robot};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
-const ROBOTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/robots/");
-
-fn load(file: &str, tip: &str) -> Robot {
-    let text = std::fs::read_to_string(format!("{ROBOTS}{file}")).unwrap();
-    robot_from_urdf(&text, None, Some(tip)).unwrap()
-}
+mod common;
+use common::load_urdf;
 
 fn with_method(method: BoundaryValueMethod) -> BoundaryValueOptions {
     BoundaryValueOptions {
@@ -92,7 +87,7 @@ fn kinetic_collocation_matches_shooting_on_every_shared_arm() {
         ("kuka_iiwa.urdf", "lbr_iiwa_link_7"),
         ("kuka_kr16_2.urdf", "tool0"),
     ] {
-        let robot = load(file, tip);
+        let robot = load_urdf(file, tip);
         for k in 0..3 {
             let (q0, q1) = random_move(&robot, &mut rng, 0.5);
             let what = format!("{} move {k}", robot.name());
@@ -117,7 +112,7 @@ fn kinetic_collocation_matches_shooting_on_every_shared_arm() {
 
 #[test]
 fn summed_metrics_collocate_to_the_shooting_geodesic() {
-    let robot = load("panda.urdf", "panda_link8");
+    let robot = load_urdf("panda.urdf", "panda_link8");
     let n = robot.dof();
     let q0 = [0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.5];
     let q1 = [0.5, -0.2, 0.3, -1.8, 0.2, 1.8, 0.8];
@@ -145,7 +140,7 @@ fn summed_metrics_collocate_to_the_shooting_geodesic() {
 
 #[test]
 fn the_joint_metric_collocates_to_the_joint_line() {
-    let robot = load("ur5.urdf", "tool0");
+    let robot = load_urdf("ur5.urdf", "tool0");
     let metric = Metric::joint(robot.dof());
     let q0 = [0.3, -1.2, 1.0, -0.5, 0.8, 0.1];
     let q1 = [-0.4, -0.9, 1.6, 0.2, 0.3, -0.7];
@@ -172,7 +167,7 @@ fn the_joint_metric_collocates_to_the_joint_line() {
 
 #[test]
 fn the_residual_is_g_times_the_acceleration_plus_b() {
-    let robot = load("panda.urdf", "panda_link8");
+    let robot = load_urdf("panda.urdf", "panda_link8");
     let n = robot.dof();
     let metric = Metric::pose(0.5)
         .plus(0.3, MetricTerm::Joint(JointMetric::identity(n)))
@@ -216,7 +211,7 @@ fn the_residual_is_g_times_the_acceleration_plus_b() {
 fn collocation_that_does_not_contract_is_an_error_and_auto_falls_back_to_shooting() {
     // The pose metric in millimetres bends the Panda's geodesic far from the joint line:
     // collocation from the joint line does not contract on this move.
-    let robot = load("panda.urdf", "panda_link8");
+    let robot = load_urdf("panda.urdf", "panda_link8");
     let n = robot.dof();
     let q0 = [0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.5];
     let q1 = [0.5, -0.2, 0.3, -1.8, 0.2, 1.8, 0.8];
@@ -254,7 +249,7 @@ fn collocation_that_does_not_contract_is_an_error_and_auto_falls_back_to_shootin
 
 #[test]
 fn fifty_seeded_panda_moves_collocate_with_exact_ends_and_constant_speed() {
-    let robot = load("panda.urdf", "panda_link8");
+    let robot = load_urdf("panda.urdf", "panda_link8");
     let metric = Metric::kinetic();
     let mut rng = StdRng::seed_from_u64(2026);
     let mut collocated = 0;

@@ -358,7 +358,12 @@ fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
     let robot = random_chains().remove(0);
     let mut buffer = JointMatrix::from_fn(12, |i, j| (i * 12 + j) as f64);
     let before = buffer;
-    assert!(mass_matrix_to(&robot, &[0.0; 6], &mut buffer).is_err());
+    assert_ne!(robot.dof(), 6);
+    let e = mass_matrix_to(&robot, &[0.0; 6], &mut buffer).unwrap_err();
+    assert!(
+        matches!(&e, Error::JointCount { what, expected, got: 6 } if what == "q" && *expected == robot.dof()),
+        "{e:?}"
+    );
     assert!(buffer == before);
     assert!(matches!(
         mass_matrix_to(&rs06l(), &[0.0; 6], &mut buffer),

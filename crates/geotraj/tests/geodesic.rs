@@ -1,4 +1,4 @@
-//! The geodesic solver against the oracle of design.md section 4, against itself (RK4 order,
+//! The geodesic solver against the oracle of docs/design.md section 4, against itself (RK4 order,
 //! metric identities) and against finite differences.
 
 use geotraj::geodesic::{
@@ -15,6 +15,9 @@ use geotraj::trajectory::{cartesian_deviation, sample_trajectory, SamplingOption
 use geotraj::{Error, Robot};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
+
+mod common;
+use common::{paper_move, PaperMove};
 
 const TH: f64 = 1e-12;
 
@@ -111,16 +114,11 @@ fn random_nonsingular_moves_are_straight_lines_with_uniform_rotation() {
 
 #[test]
 fn rk4_is_fourth_order_on_the_paper_move() {
-    let robot = rs06l();
-    let metric = Metric::pose(1e-3);
-    let g = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &BoundaryValueOptions::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        robot,
+        metric,
+        geodesic: g,
+    } = paper_move();
     let v0 = g.initial_velocity;
     let reference = g.path.end().q;
     let end_error = |steps: usize| {
@@ -214,16 +212,11 @@ fn metric_identities_hold_at_random_configurations() {
 
 #[test]
 fn geodesic_jerk_is_the_derivative_of_the_acceleration_along_the_geodesic() {
-    let robot = rs06l();
-    let metric = Metric::pose(1e-3);
-    let g = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &BoundaryValueOptions::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        robot,
+        metric,
+        geodesic: g,
+    } = paper_move();
     let accel = |s: f64| {
         let y = g.path.eval(s);
         geodesic_acceleration(&robot, &metric, &y.q, &y.v, TH).unwrap()
@@ -273,29 +266,16 @@ fn the_naive_start_runs_into_the_elbow_singularity_and_says_so() {
         other => panic!("expected an elbow singularity, got {other:?}"),
     }
     // The closed-form start converges without a single Newton step.
-    let g = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &BoundaryValueOptions::default(),
-    )
-    .unwrap();
-    assert_eq!(g.report.iterations, 0);
+    assert_eq!(paper_move().geodesic.report.iterations, 0);
 }
 
 #[test]
 fn newton_converges_from_a_perturbed_start() {
-    let robot = rs06l();
-    let metric = Metric::pose(1e-3);
-    let exact = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &BoundaryValueOptions::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        robot,
+        metric,
+        geodesic: exact,
+    } = paper_move();
     let v = exact
         .initial_velocity
         .add_scaled(0.01, &exact.initial_velocity.scaled(1.0));
@@ -374,8 +354,17 @@ fn a_singular_start_is_reported_with_its_configuration() {
         }
         other => panic!("expected a wrist singularity, got {other:?}"),
     }
-    // The frames at the start are still fine: the kinematics is not the problem.
-    assert!(chain_frames(&robot, &q0).tool_position().norm().is_finite());
+    // The frames at the start are still fine: the kinematics is not the problem. The tool is
+    // where the paper's position expressions put it, p = (c1 r, s1 r, a2 s2 + d4 c23) with
+    // r = a2 c2 - d4 s23 (the wrist centre: this arm has no flange offset).
+    let (a2, d4) = (0.650, 0.900);
+    let (t1, t2, t23) = (q0[0], q0[1], q0[1] + q0[2]);
+    let r = a2 * t2.cos() - d4 * t23.sin();
+    let p = chain_frames(&robot, &q0).tool_position();
+    let expected = [t1.cos() * r, t1.sin() * r, a2 * t2.sin() + d4 * t23.cos()];
+    for k in 0..3 {
+        assert!((p[k] - expected[k]).abs() < 1e-14, "{p:?} vs {expected:?}");
+    }
 }
 
 #[test]

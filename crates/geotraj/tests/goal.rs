@@ -13,13 +13,14 @@ use geotraj::kinematics::{chain_frames, forward_kinematics, jacobian};
 use geotraj::metric::{JointMetric, Metric, MetricTerm};
 use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
 use geotraj::robot::builtin::{builtin_robot, rs06l};
-use geotraj::robot::dh::{robot_from_dh, DhConvention, DhRow};
-use geotraj::robot::{JointKind, JointLimits};
 use geotraj::{Error, Robot};
 use nalgebra::{IsometryMatrix3, Matrix6, Rotation3, Translation3};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::PI;
+
+mod common;
+use common::{paper_move, rs06l_with_limits, PaperMove};
 
 fn jacobian_determinant(robot: &Robot, q: &[f64]) -> f64 {
     let rows = jacobian(&chain_frames(robot, q)).to_rows();
@@ -36,37 +37,6 @@ fn branch_of(robot: &Robot, q: &[f64]) -> Branch {
         .find(|s| s.q.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-9))
         .expect("q is among the solutions of its own pose")
         .branch
-}
-
-/// The RS06L geometry (modified DH) with the given limits.
-fn rs06l_with_limits(limits: [(f64, f64); 6]) -> Robot {
-    let t = [
-        (0.0, 0.0, 0.0),
-        (90.0, 0.0, 0.0),
-        (0.0, 0.650, 0.0),
-        (-90.0, 0.0, 0.900),
-        (90.0, 0.0, 0.0),
-        (-90.0, 0.0, 0.0),
-    ];
-    let rows: Vec<DhRow> = (0..6)
-        .map(|i| DhRow {
-            name: format!("JT{}", i + 1),
-            kind: JointKind::Revolute,
-            alpha: t[i].0 * PI / 180.0,
-            a: t[i].1,
-            d: t[i].2,
-            theta_offset: 0.0,
-            limits: JointLimits::position(limits[i].0, limits[i].1),
-        })
-        .collect();
-    robot_from_dh(
-        "rs06l-limits",
-        "test",
-        DhConvention::Modified,
-        &rows,
-        IsometryMatrix3::identity(),
-    )
-    .unwrap()
 }
 
 #[test]
@@ -217,15 +187,11 @@ fn the_length_bound_holds_and_is_attained_by_the_pose_geodesic() {
         );
     }
     // Pose metric, regular move: equality (the straight line at constant speed).
-    let pose = Metric::pose(1e-3);
-    let g = solve_geodesic(
-        &robot,
-        &pose,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &Default::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        metric: pose,
+        geodesic: g,
+        ..
+    } = paper_move();
     let (length, _) = path_length(&robot, &pose, &g.path);
     let bound = length_lower_bound(&robot, &pose, &TABLE3_START, &TABLE3_GOAL);
     assert!(
@@ -248,7 +214,12 @@ fn the_length_bound_holds_and_is_attained_by_the_pose_geodesic() {
 #[test]
 fn an_arm_without_a_spherical_wrist_uses_numerical_candidates() {
     let robot = builtin_robot("ur5").unwrap();
-    assert!(SphericalWristArm::new(&robot, &AnalyticIkOptions::default()).is_err());
+    // UR's wrist axes 4, 5 and 6 do not meet in one point (the offsets d5, d6).
+    let e = SphericalWristArm::new(&robot, &AnalyticIkOptions::default()).unwrap_err();
+    assert!(
+        matches!(e, IkError::NotSphericalWrist { distance, tolerance, .. } if distance > 1e3 * tolerance),
+        "{e:?}"
+    );
     let q0 = [0.3, -1.2, 1.4, -1.7, -1.5, 0.4];
     let q1 = [0.5, -1.1, 1.3, -1.6, -1.4, 0.6];
     let pose = forward_kinematics(&robot, &q1);

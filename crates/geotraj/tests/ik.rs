@@ -17,6 +17,9 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+mod common;
+use common::rs06l_with_limits;
+
 const DEG: f64 = PI / 180.0;
 
 /// A robot from `(alpha, a, d, theta_offset, lower, upper)` rows (rad, m).
@@ -92,41 +95,6 @@ fn kr6() -> Robot {
             (0.0, 0.0, 0.08, 0.0, l.0, l.1),
         ],
     )
-}
-
-/// The RS06L table (modified DH, as the built-in) with the given limits per joint.
-fn rs06l_with_limits(limits: [(f64, f64); 6]) -> Robot {
-    let t = [
-        (0.0, 0.0, 0.0),
-        (90.0, 0.0, 0.0),
-        (0.0, 0.650, 0.0),
-        (-90.0, 0.0, 0.900),
-        (90.0, 0.0, 0.0),
-        (-90.0, 0.0, 0.0),
-    ];
-    let rows: Vec<_> = (0..6)
-        .map(|i| (t[i].0 * DEG, t[i].1, t[i].2, 0.0, limits[i].0, limits[i].1))
-        .collect();
-    let mut rows_named: Vec<DhRow> = Vec::new();
-    for (i, &(alpha, a, d, th, lo, hi)) in rows.iter().enumerate() {
-        rows_named.push(DhRow {
-            name: format!("JT{}", i + 1),
-            kind: JointKind::Revolute,
-            alpha,
-            a,
-            d,
-            theta_offset: th,
-            limits: JointLimits::position(lo, hi),
-        });
-    }
-    robot_from_dh(
-        "rs06l-limits",
-        "test",
-        DhConvention::Modified,
-        &rows_named,
-        IsometryMatrix3::identity(),
-    )
-    .unwrap()
 }
 
 fn arm(robot: &Robot) -> SphericalWristArm {

@@ -1,4 +1,4 @@
-//! The kinetic-energy metric on the real URDFs of `shared/robots`: conservation along its
+//! The kinetic-energy metric on the real URDFs of `tests/data/robots`: conservation along its
 //! geodesics, zero inverse-dynamics torque, minimality against the joint line, and sums.
 
 use geotraj::dynamics::inverse_dynamics;
@@ -18,21 +18,8 @@ use nalgebra::Vector3;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
-const ROBOTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/robots/");
-
-fn load(file: &str, tip: &str) -> Robot {
-    let text = std::fs::read_to_string(format!("{ROBOTS}{file}")).unwrap();
-    robot_from_urdf(&text, None, Some(tip)).unwrap()
-}
-
-fn arms() -> Vec<Robot> {
-    vec![
-        load("panda.urdf", "panda_link8"),
-        load("ur5.urdf", "tool0"),
-        load("kuka_iiwa.urdf", "lbr_iiwa_link_7"),
-        load("kuka_kr16_2.urdf", "tool0"),
-    ]
-}
+mod common;
+use common::{load_urdf, vendored_arms};
 
 /// A random configuration well inside the limits: each joint in its limits cut to [-3, 3] rad,
 /// less 15% at each end.
@@ -151,7 +138,7 @@ fn check_kinetic_geodesic(
 #[test]
 fn kinetic_geodesics_conserve_energy_need_no_torque_and_beat_the_joint_line() {
     let mut rng = StdRng::seed_from_u64(5);
-    for robot in arms() {
+    for robot in vendored_arms() {
         for k in 0..4 {
             let (q0, q1) = random_move(&robot, &mut rng);
             let what = format!("{} move {k}", robot.name());
@@ -174,7 +161,7 @@ fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
     // degree 64 does not resolve the geodesic.
     let mut rng = StdRng::seed_from_u64(17);
     let (mut by_continuation, mut by_seeded_shooting) = (0, 0);
-    for robot in arms() {
+    for robot in vendored_arms() {
         for k in 0..6 {
             let (q0, q1) = random_far_move(&robot, &mut rng);
             let what = format!("{} far move {k}", robot.name());
@@ -193,9 +180,15 @@ fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
                     let limit = Guards::default().runaway_factor * b.sub(&a).max_abs().max(1e-3);
                     let options = CollocationOptions::default();
                     let kinetic = Metric::kinetic();
+                    let direct = solve_by_collocation(&robot, &kinetic, &a, &b, &options, limit);
                     assert!(
-                        solve_by_collocation(&robot, &kinetic, &a, &b, &options, limit).is_err(),
-                        "{what}: continued although the direct collocation converges"
+                        matches!(
+                            &direct,
+                            Err(Error::CollocationNoConvergence { tolerance, .. })
+                                if *tolerance == options.tolerance
+                        ),
+                        "{what}: continued although the direct collocation gives {:?}",
+                        direct.map(|c| c.iterations)
                     );
                     by_continuation += 1;
                 }
@@ -217,7 +210,7 @@ fn kinetic_geodesics_between_independent_configurations_within_the_limits() {
 #[test]
 fn the_sum_pose_plus_kinetic_moves_between_the_pure_metrics_as_its_weight_grows() {
     // The pose part carries a small joint term so that 7-joint arms have a definite metric.
-    let robot = load("panda.urdf", "panda_link8");
+    let robot = load_urdf("panda.urdf", "panda_link8");
     let n = robot.dof();
     let pose = Metric::pose(1.0).plus(1e-3, MetricTerm::Joint(JointMetric::identity(n)));
     let kinetic = Metric::kinetic();
@@ -257,7 +250,7 @@ fn the_sum_pose_plus_kinetic_moves_between_the_pure_metrics_as_its_weight_grows(
 
 #[test]
 fn kinetic_christoffel_symbols_reproduce_the_coriolis_vector() {
-    let robot = load("ur5.urdf", "tool0");
+    let robot = load_urdf("ur5.urdf", "tool0");
     let metric = Metric::kinetic();
     let mut rng = StdRng::seed_from_u64(9);
     for _ in 0..5 {

@@ -7,11 +7,13 @@ use geotraj::metric::{
 };
 use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
 use geotraj::robot::builtin::rs06l;
-use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::JointVector;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
+
+mod common;
+use common::load_urdf;
 
 struct Counting;
 
@@ -50,12 +52,7 @@ fn allocations_in(f: impl FnOnce()) -> usize {
 #[test]
 fn the_right_hand_side_and_the_sampling_kernel_do_not_allocate() {
     let robot = rs06l();
-    let panda_text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/robots/panda.urdf"
-    ))
-    .unwrap();
-    let panda = robot_from_urdf(&panda_text, None, Some("panda_link8")).unwrap();
+    let panda = load_urdf("panda.urdf", "panda_link8");
     let metrics = [
         (robot.clone(), Metric::pose(1e-3)),
         (

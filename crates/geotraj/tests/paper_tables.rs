@@ -56,7 +56,8 @@ fn entries_not_in_the_errata_match_fk() {
 
 #[test]
 fn the_printed_alpha5_plus_90_does_not_reproduce_table2() {
-    // ERRATA.md: alpha_5 = +90 deg (as printed) gives another approach vector.
+    // docs/paper-errata.md section 1: alpha_5 = +90 deg (as printed) gives another approach
+    // vector.
     use geotraj::robot::dh::{robot_from_dh, DhConvention, DhRow};
     use geotraj::robot::{JointKind, JointLimits};
     let deg = std::f64::consts::PI / 180.0;

@@ -5,7 +5,7 @@
 //! the joint, the time and the value.
 
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Guards};
-use geotraj::metric::{JointMetric, Metric, MetricTerm};
+use geotraj::metric::Metric;
 use geotraj::robot::builtin::builtin_robot;
 use geotraj::trajectory::{
     cartesian_deviation, check_limits, peak_joint_values, sample_trajectory, SamplingOptions,
@@ -15,15 +15,14 @@ use geotraj::{Error, Robot};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
+mod common;
+use common::pose_plus_joint;
+
 /// The stated bound on the tool's distance from the straight segment (m).
 const LINE_DISTANCE_BOUND: f64 = 1e-6;
 
 fn panda() -> Robot {
     builtin_robot("panda").unwrap()
-}
-
-fn regularized(lambda: f64) -> Metric {
-    Metric::pose(1e-3).plus(lambda, MetricTerm::Joint(JointMetric::identity(7)))
 }
 
 /// An ordinary move: a start 20 % inside every joint range, a goal up to 0.3 rad away per joint
@@ -59,7 +58,7 @@ fn plan(robot: &Robot, metric: &Metric, q0: &[f64], q1: &[f64]) -> Trajectory {
 #[test]
 fn random_panda_moves_reach_the_goal_on_the_line_within_the_limits() {
     let robot = panda();
-    let metric = regularized(1e-3);
+    let metric = pose_plus_joint(7, 1e-3);
     let mut rng = StdRng::seed_from_u64(2024);
     let mut worst_line: f64 = 0.0;
     for _ in 0..8 {
@@ -96,7 +95,7 @@ fn fifty_random_panda_moves_all_converge_on_the_line() {
     // A solver that converges on most ordinary moves is not enough (with difference steps of
     // 1e-7 instead of 1e-5 in the shooting Jacobian, 7 of these 50 failed).
     let robot = panda();
-    let metric = regularized(1e-3);
+    let metric = pose_plus_joint(7, 1e-3);
     let mut rng = StdRng::seed_from_u64(123);
     for k in 0..50 {
         let (q0, q1) = random_move(&robot, &mut rng);
@@ -130,7 +129,7 @@ fn the_pose_metric_alone_is_refused_for_seven_joints() {
     assert_eq!(err, Error::RankDeficientMetric { joints: 7, rank: 6 });
     assert!(err.to_string().contains("pose + lambda * joint"));
     // With the joint term it solves.
-    plan(&robot, &regularized(1e-3), &q0, &q1);
+    plan(&robot, &pose_plus_joint(7, 1e-3), &q0, &q1);
 }
 
 #[test]
@@ -140,7 +139,7 @@ fn the_line_distance_grows_like_lambda() {
     let robot = panda();
     let q0 = [0.3, -0.4, 0.2, -2.1, 0.3, 1.9, 0.6];
     let q1 = [0.5, -0.2, 0.0, -1.9, 0.5, 1.7, 0.4];
-    let d = |lambda: f64| cartesian_deviation(&plan(&robot, &regularized(lambda), &q0, &q1));
+    let d = |lambda: f64| cartesian_deviation(&plan(&robot, &pose_plus_joint(7, lambda), &q0, &q1));
     let (small, large) = (d(1e-3), d(1e-2));
     let ratio = large.line_distance / small.line_distance;
     assert!(ratio > 5.0 && ratio < 20.0, "{small:?} {large:?}");
@@ -151,7 +150,7 @@ fn the_line_distance_grows_like_lambda() {
 #[test]
 fn limit_violations_name_the_joint_the_time_and_the_value() {
     let robot = panda();
-    let metric = regularized(1e-3);
+    let metric = pose_plus_joint(7, 1e-3);
     let q0 = [0.0, -0.3, 0.0, -2.0, 0.0, 1.8, 0.5];
     let q1 = [0.2, -0.2, 0.1, -1.9, 0.1, 1.7, 0.4];
     let mut traj = plan(&robot, &metric, &q0, &q1);

@@ -2,13 +2,15 @@
 //! against `sample_at` (every derivative evaluated exactly at the sample) on every sample.
 
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Guards, Integrator};
-use geotraj::metric::{JointMetric, Metric, MetricTerm};
+use geotraj::metric::Metric;
 use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
 use geotraj::robot::builtin::{builtin_robot, rs06l};
-use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::time_law::TimeLaw;
 use geotraj::trajectory::{sample_at, sample_trajectory, SamplingOptions};
 use geotraj::Robot;
+
+mod common;
+use common::{load_urdf, paper_move, pose_plus_joint, PaperMove};
 
 /// Largest error of the interpolated samples relative to the largest exact magnitude, for
 /// q (absolute, rad), qd, qdd, qddd and the tool's velocity, acceleration and jerk.
@@ -127,7 +129,7 @@ fn interpolated_samples_match_exact_ones_on_the_paper_move() {
 #[test]
 fn interpolated_samples_match_exact_ones_for_other_metrics_and_arms() {
     let panda = builtin_robot("panda").unwrap();
-    let regularized = Metric::pose(1e-3).plus(1e-3, MetricTerm::Joint(JointMetric::identity(7)));
+    let regularized = pose_plus_joint(7, 1e-3);
     let q0 = [0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.5];
     let q1 = [0.5, -0.2, 0.3, -1.8, 0.2, 1.8, 0.8];
     check(
@@ -142,12 +144,7 @@ fn interpolated_samples_match_exact_ones_for_other_metrics_and_arms() {
         "panda pose+joint",
         DOPRI5_BOUNDS,
     );
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/robots/ur5.urdf"
-    ))
-    .unwrap();
-    let ur5 = robot_from_urdf(&text, None, Some("tool0")).unwrap();
+    let ur5 = load_urdf("ur5.urdf", "tool0");
     let (a, b) = (
         [0.0, -1.0, 1.0, 0.0, 1.0, 0.0],
         [0.5, -1.2, 1.3, 0.2, 1.1, 0.3],
@@ -182,16 +179,11 @@ fn interpolated_samples_match_exact_ones_for_other_metrics_and_arms() {
 #[test]
 fn a_duration_too_short_for_finite_derivatives_is_an_error_naming_the_duration() {
     // The path is fine; qd, qdd and qddd scale as 1/T, 1/T^2 and 1/T^3 and overflow.
-    let robot = rs06l();
-    let metric = Metric::pose(1e-3);
-    let g = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &BoundaryValueOptions::default(),
-    )
-    .unwrap();
+    let PaperMove {
+        robot,
+        metric,
+        geodesic: g,
+    } = paper_move();
     let options = SamplingOptions::uniform(1e-120, 1e121);
     let short = |f: Result<_, geotraj::Error>| match f {
         Err(e @ geotraj::Error::InvalidParameter { .. }) => {
@@ -209,5 +201,19 @@ fn a_duration_too_short_for_finite_derivatives_is_an_error_naming_the_duration()
     short(sample_trajectory(&robot, &metric, &g, &few, &Guards::default()).map(|_| ()));
     // A short but representable duration samples fine.
     let brisk = SamplingOptions::uniform(1e-3, 2e3);
-    assert!(sample_trajectory(&robot, &metric, &g, &brisk, &Guards::default()).is_ok());
+    let traj = sample_trajectory(&robot, &metric, &g, &brisk, &Guards::default()).unwrap();
+    assert_eq!(traj.samples.len(), 3);
+    let last = traj.samples.last().unwrap();
+    assert_eq!(last.t, 1e-3);
+    for i in 0..6 {
+        assert!((last.q[i] - TABLE3_GOAL[i]).abs() < 1e-10, "{:?}", last.q);
+    }
+    // Velocities scale as 1 / T: at 1 ms they are 5000 times the paper's 5 s move's.
+    let v0 = g.initial_velocity.scaled(1e3);
+    for i in 0..6 {
+        assert!(
+            (traj.samples[0].qd[i] - v0[i]).abs() < 1e-9 * v0.max_abs(),
+            "{i}"
+        );
+    }
 }

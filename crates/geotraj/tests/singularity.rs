@@ -9,7 +9,7 @@ use geotraj::kinematics::{
     chain_frames, classify_singularity, jacobian, spherical_wrist_measures,
     weighted_singular_values, SingularityKind, TwistWeights,
 };
-use geotraj::metric::{metric_tensor, JointMetric, Metric, MetricTerm};
+use geotraj::metric::{metric_tensor, Metric};
 use geotraj::robot::builtin::{builtin_robot, rs06l};
 use geotraj::robot::dh::{robot_from_dh, DhConvention, DhRow};
 use geotraj::robot::{JointKind, JointLimits};
@@ -22,6 +22,9 @@ use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::FRAC_PI_2;
 
+mod common;
+use common::pose_plus_joint;
+
 /// The wrist-crossing move of the brief: joint 5 goes from -0.4 to +0.4 rad, so every path
 /// between the two configurations crosses the wrist singularity q5 = 0 (the wrist branch
 /// flips), and the straight tool line from the start runs into it.
@@ -32,10 +35,6 @@ const CROSS_TO: [f64; 6] = [0.3, -0.3, -2.1, 0.2, 0.4, 0.1];
 /// pose metric exceeds 17 rad/s before its integration is stopped (85 rad per unit path
 /// parameter).
 const CROSSING_SPEED_BOUND: f64 = 0.5;
-
-fn regularized(n: usize) -> Metric {
-    Metric::pose(1e-3).plus(1e-3, MetricTerm::Joint(JointMetric::identity(n)))
-}
 
 /// The singular values of the 6 x n matrix `W^{1/2} J` by nalgebra's dynamic SVD, descending.
 fn reference_singular_values(robot: &Robot, q: &[f64], w: TwistWeights) -> Vec<f64> {
@@ -334,7 +333,7 @@ fn the_plain_pose_metric_names_the_wrist_singularity_the_straight_line_meets() {
 fn the_regularized_metric_crosses_the_wrist_singularity_with_bounded_joint_speed() {
     let robot = rs06l();
     let lambda: f64 = 1e-3;
-    let metric = regularized(6);
+    let metric = pose_plus_joint(6, 1e-3);
     let g = solve_geodesic(
         &robot,
         &metric,

@@ -1,4 +1,4 @@
-//! URDF import: the four real URDFs of `shared/robots` against the FK table of its README
+//! URDF import: the four real URDFs of `tests/data/robots` against the FK table of its README
 //! (Pinocchio 4.1.0), joint handling on small hand-written URDFs, inertia lumping against a
 //! hand computation, and one test per error.
 
@@ -8,18 +8,8 @@ use geotraj::robot::{Inertial, JointKind};
 use geotraj::{Robot, RobotError, UrdfError};
 use nalgebra::{Matrix3, Vector3};
 
-/// `shared/` sits beside the clone (`/work/main` and `/work/shared`; CI: `<clone>/../shared`).
-const ROBOTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/robots/");
-
-fn read(file: &str) -> String {
-    let path = format!("{ROBOTS}{file}");
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {path}: {e}"))
-}
-
-fn load(file: &str, base: &str, tip: &str) -> Robot {
-    robot_from_urdf(&read(file), Some(base), Some(tip))
-        .unwrap_or_else(|e| panic!("{file} {base} -> {tip}: {e}"))
-}
+mod common;
+use common::{load_urdf_between, urdf_text};
 
 /// FK at q = 0 equals the README table (position and rotation) to 1e-9.
 fn assert_fk_at_zero(robot: &Robot, position: [f64; 3], rows: [[f64; 3]; 3]) {
@@ -45,7 +35,7 @@ fn assert_fk_at_zero(robot: &Robot, position: [f64; 3], rows: [[f64; 3]; 3]) {
 
 #[test]
 fn panda_matches_the_readme() {
-    let robot = load("panda.urdf", "panda_link0", "panda_link8");
+    let robot = load_urdf_between("panda.urdf", "panda_link0", "panda_link8");
     assert_eq!(robot.name(), "panda");
     assert_eq!(
         robot.joint_names(),
@@ -75,7 +65,7 @@ fn panda_matches_the_readme() {
 #[test]
 #[allow(clippy::approx_constant)] // the file's own rounded pi, on purpose
 fn ur5_matches_the_readme() {
-    let robot = load("ur5.urdf", "world", "tool0");
+    let robot = load_urdf_between("ur5.urdf", "world", "tool0");
     assert_eq!(
         robot.joint_names(),
         [
@@ -102,7 +92,7 @@ fn ur5_matches_the_readme() {
 
 #[test]
 fn kuka_iiwa_matches_the_readme() {
-    let text = read("kuka_iiwa.urdf");
+    let text = urdf_text("kuka_iiwa.urdf");
     // lbr_iiwa_link_7 is the only leaf: both defaults work.
     assert_eq!(urdf_leaves(&text, None).unwrap(), ["lbr_iiwa_link_7"]);
     let robot = robot_from_urdf(&text, None, None).unwrap();
@@ -128,7 +118,7 @@ fn kuka_iiwa_matches_the_readme() {
 
 #[test]
 fn kuka_kr16_matches_the_readme() {
-    let robot = load("kuka_kr16_2.urdf", "base_link", "tool0");
+    let robot = load_urdf_between("kuka_kr16_2.urdf", "base_link", "tool0");
     assert_eq!(
         robot.joint_names(),
         ["joint_a1", "joint_a2", "joint_a3", "joint_a4", "joint_a5", "joint_a6"]
@@ -156,7 +146,7 @@ fn kuka_kr16_matches_the_readme() {
 
 #[test]
 fn several_leaves_without_a_tip_is_an_error_listing_them() {
-    let text = read("panda.urdf");
+    let text = urdf_text("panda.urdf");
     let err = robot_from_urdf(&text, None, None).unwrap_err();
     let RobotError::Urdf(UrdfError::AmbiguousTip { base, leaves }) = err else {
         panic!("{err:?}");
@@ -170,7 +160,7 @@ fn several_leaves_without_a_tip_is_an_error_listing_them() {
 
 #[test]
 fn panda_hand_and_fingers_are_lumped_into_link7() {
-    let robot = load("panda.urdf", "panda_link0", "panda_link8");
+    let robot = load_urdf_between("panda.urdf", "panda_link0", "panda_link8");
     let l7 = robot.links()[7].inertial.unwrap();
     // link7 + hand + two fingers (link8 and hand_tcp are massless markers).
     let expected = 0.735522 + 0.73 + 0.015 + 0.015;
@@ -515,7 +505,7 @@ fn a_joint_to_an_undefined_link_is_an_error() {
 
 #[test]
 fn a_missing_tip_link_is_an_error_naming_it() {
-    let text = read("ur5.urdf");
+    let text = urdf_text("ur5.urdf");
     assert_eq!(
         urdf_error(&text, Some("world"), Some("flange")),
         UrdfError::UnknownLink {
@@ -534,7 +524,7 @@ fn a_missing_tip_link_is_an_error_naming_it() {
 
 #[test]
 fn a_tip_not_below_the_base_is_an_error() {
-    let text = read("panda.urdf");
+    let text = urdf_text("panda.urdf");
     assert_eq!(
         urdf_error(&text, Some("panda_link3"), Some("panda_link1")),
         UrdfError::TipNotBelowBase {
@@ -546,7 +536,7 @@ fn a_tip_not_below_the_base_is_an_error() {
 
 #[test]
 fn a_mimic_joint_on_the_chain_is_an_error_naming_it() {
-    let text = read("panda.urdf");
+    let text = urdf_text("panda.urdf");
     assert_eq!(
         urdf_error(&text, Some("panda_link0"), Some("panda_rightfinger")),
         UrdfError::MimicOnChain {
@@ -576,7 +566,9 @@ fn floating_and_planar_joints_on_the_chain_are_errors() {
     ]
     .concat();
     let text = urdf(&[("base", ""), ("l", ""), ("thing", "")], &joints);
-    assert!(robot_from_urdf(&text, None, Some("l")).is_ok());
+    let robot = robot_from_urdf(&text, None, Some("l")).unwrap();
+    let names: Vec<&str> = robot.joints().iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ["j"]);
 }
 
 #[test]
@@ -769,7 +761,7 @@ fn a_negative_velocity_limit_is_an_error_naming_the_joint() {
 
 #[test]
 fn leaves_are_listed_below_a_given_base() {
-    let text = read("ur5.urdf");
+    let text = urdf_text("ur5.urdf");
     assert_eq!(
         urdf_leaves(&text, None).unwrap(),
         ["ee_link", "base", "tool0"]
