@@ -58,6 +58,22 @@ fn plan_writes_csv_to_stdout_with_the_exact_header_and_round_trip_numbers() {
         .all(|r| r.len() == 37 && r.iter().all(|v| v.is_finite())));
     assert_eq!(rows[0][0], 0.0);
     assert_eq!(rows[500][0], 5.0);
+    // Row k is at t = k / 100 s, and the rotation columns n, o, a are unit vectors.
+    for (k, r) in rows.iter().enumerate() {
+        assert!(
+            (r[0] - k as f64 / 100.0).abs() < 1e-12,
+            "row {k}: t = {}",
+            r[0]
+        );
+        for c in [28, 31, 34] {
+            let norm = (r[c].powi(2) + r[c + 1].powi(2) + r[c + 2].powi(2)).sqrt();
+            assert!(
+                (norm - 1.0).abs() < 1e-9,
+                "row {k}, columns {c}..{}: {norm}",
+                c + 2
+            );
+        }
+    }
     // The first row's joints are the start, printed exactly.
     let start: Vec<f64> = FROM.split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(&rows[0][1..7], &start[..]);
@@ -120,7 +136,29 @@ fn paper_writes_the_csv_and_the_figures() {
     let report = String::from_utf8(out.stdout).unwrap();
     assert!(report.contains("ERRATUM"), "{report}");
     assert!(report.contains("Table 2"));
-    assert!(std::fs::metadata(dir.join("trajectory.csv")).unwrap().len() > 100_000);
+    // 5 s at 1 kHz: a header and 5001 rows of 37 numbers, from Table 3 at t = 0 to t = 5 s.
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    assert!(csv.len() > 100_000);
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 5001);
+    assert!(rows.iter().all(|r| r.len() == 37));
+    assert_eq!((rows[0][0], rows[5000][0]), (0.0, 5.0));
+    let (start, goal): (Vec<f64>, Vec<f64>) = (
+        FROM.split(',').map(|v| v.parse().unwrap()).collect(),
+        TO.split(',').map(|v| v.parse().unwrap()).collect(),
+    );
+    for i in 0..6 {
+        assert_eq!(rows[0][1 + i], start[i], "joint {}", i + 1);
+        assert!(
+            (rows[5000][1 + i] - goal[i]).abs() < 1e-9,
+            "joint {}",
+            i + 1
+        );
+    }
     for stem in [
         "fig3_tool_position_velocity",
         "fig4_tool_acceleration_jerk",

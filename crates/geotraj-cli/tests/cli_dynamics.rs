@@ -4,11 +4,14 @@
 
 mod common;
 use common::{geotraj, succeeds, summary_value, temp_dir};
+use geotraj::geodesic::{path_length, solve_geodesic};
+use geotraj::metric::Metric;
+use geotraj::robot::urdf::robot_from_urdf;
 
-/// The Franka Panda URDF of `shared/robots` (beside the checkout).
+/// The Franka Panda URDF vendored in the library crate's `tests/data/robots/`.
 const PANDA: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/robots/panda.urdf"
+    "/../geotraj/tests/data/robots/panda.urdf"
 );
 
 const Q: &str = "0.1,-0.3,0.2,-1.5,0.1,1.2,0.3";
@@ -245,6 +248,21 @@ fn plan_with_the_kinetic_metric_is_no_longer_than_the_joint_line_in_that_metric(
     let geodesic = summary_value(&summary, "geodesic length");
     let line = summary_value(&summary, "joint-line length");
     assert!(geodesic > 0.0 && geodesic.is_finite(), "{summary}");
+    // The library's own solve of the same move measures the same length.
+    let robot = robot_from_urdf(
+        &std::fs::read_to_string(PANDA).unwrap(),
+        None,
+        Some("panda_link8"),
+    )
+    .unwrap();
+    let kinetic = Metric::kinetic();
+    let (from, to) = (list(FROM), list(TO));
+    let solved = solve_geodesic(&robot, &kinetic, &from, &to, &Default::default()).unwrap();
+    let (expected, _) = path_length(&robot, &kinetic, &solved.path);
+    assert!(
+        (geodesic - expected).abs() < 1e-8 * expected,
+        "{geodesic} vs {expected}"
+    );
     assert!(geodesic <= line, "geodesic {geodesic} > joint line {line}");
     // These ends are far enough apart that the joint line is not a kinetic geodesic.
     assert!(geodesic < line * (1.0 - 1e-3), "{geodesic} vs {line}");
@@ -384,8 +402,7 @@ fn panda_with_link3_inertial(
     name: &str,
     edit: &dyn Fn(&str) -> String,
 ) -> String {
-    let text =
-        std::fs::read_to_string(PANDA).expect("shared/robots/panda.urdf beside the checkout");
+    let text = std::fs::read_to_string(PANDA).expect("geotraj/tests/data/robots/panda.urdf");
     let link = text.find("<link name=\"panda_link3\">").unwrap();
     let start = link + text[link..].find("<inertial>").unwrap();
     let end = start + text[start..].find("</inertial>").unwrap() + "</inertial>".len();

@@ -192,6 +192,15 @@ fn all_branches_prints_a_row_per_branch_with_the_chosen_one_shortest() {
     let best = length(chosen[0]).unwrap();
     let lengths: Vec<f64> = rows.iter().filter_map(|r| length(r)).collect();
     assert!(lengths.len() >= 4, "{summary}");
+    // As many rows are solved as the goal-branch line counts.
+    let counted: usize = summary
+        .lines()
+        .find(|l| l.starts_with("goal branch"))
+        .and_then(|l| l.split(" solved,").next())
+        .and_then(|l| l.rsplit(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no solved count in {summary}"));
+    assert_eq!(lengths.len(), counted, "{summary}");
     assert!(lengths.iter().all(|l| *l >= best), "{lengths:?}");
 }
 
@@ -251,7 +260,17 @@ fn compare_prints_the_table_and_writes_the_overlay_plots() {
     for stem in ["compare_tool_path", "compare_joints"] {
         for ext in ["svg", "png"] {
             let f = dir.join(format!("{stem}.{ext}"));
-            assert!(std::fs::metadata(&f).unwrap().len() > 1000, "{f:?}");
+            let bytes = std::fs::read(&f).unwrap();
+            assert!(bytes.len() > 1000, "{f:?}");
+            if ext == "png" {
+                assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "{f:?}");
+            } else {
+                let text = String::from_utf8(bytes).unwrap();
+                assert!(
+                    text.contains("<svg") && text.trim_end().ends_with("</svg>"),
+                    "{f:?}"
+                );
+            }
         }
     }
 }
