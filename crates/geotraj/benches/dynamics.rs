@@ -19,7 +19,7 @@ fn panda() -> geotraj::Robot {
 }
 
 /// 1000 additions, each on the result of the one before: one cycle each on every x86-64 core,
-/// so that `1000 / t` (t in ns) is the clock in GHz the other benchmarks ran at. A shared
+/// so that `1000 / t` (t in ns) is the clock in GHz the other benchmarks ran at. A busy
 /// machine's clock can move between runs and within them; figures in cycles compare across
 /// them.
 #[cfg(target_arch = "x86_64")]

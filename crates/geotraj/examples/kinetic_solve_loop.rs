@@ -1,6 +1,6 @@
 //! The Panda's kinetic-energy boundary-value solve of `benches/dynamics.rs`, `N` times in one
 //! loop (default 500): prints the solve's report and the mean time per solve. Short runs of two
-//! checkouts, alternated, compare their speed where criterion's longer runs straddle a shared
+//! checkouts, alternated, compare their speed where criterion's longer runs straddle a busy
 //! machine's quick and slow phases; the difference between the times of two counts of `N` is
 //! the marginal cost of a solve.
 //!

@@ -78,7 +78,7 @@ fn assert_collocated(g: &Geodesic, what: &str) {
 }
 
 #[test]
-fn kinetic_collocation_matches_shooting_on_every_shared_arm() {
+fn kinetic_collocation_matches_shooting_on_every_vendored_arm() {
     let mut rng = StdRng::seed_from_u64(11);
     let metric = Metric::kinetic();
     for (file, tip) in [
