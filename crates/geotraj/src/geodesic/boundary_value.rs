@@ -1,11 +1,13 @@
 //! The boundary-value problem: the geodesic from `q0` (s = 0) to `q1` (s = 1) in a metric, by
 //! shooting ([`super::shooting`]) or Chebyshev collocation ([`super::collocation`]).
 
-use super::collocation::{solve_by_collocation, CollocationOptions, CollocationSolution};
-use super::continuation::{continue_to_goal, Continued};
-use super::integrator::Integrator;
+use super::collocation::continuation::{continue_to_goal, Continued};
+use super::collocation::preconditioned_iteration::{
+    solve_by_collocation, CollocationOptions, CollocationSolution,
+};
 use super::path::GeodesicPath;
-use super::shooting::shoot_with_newton;
+use super::shooting::integrator::Integrator;
+use super::shooting::newton::shoot_with_newton;
 use super::singular_stop::{check_metric_rank, locate_singularity};
 use super::system::Guards;
 use crate::error::Error;
@@ -84,7 +86,7 @@ pub enum GuessUsed {
     /// The caller's.
     Given,
     /// The initial velocity of a collocation polynomial that solved the collocation equations
-    /// but did not resolve the geodesic (a long move: see `geodesic::continuation`).
+    /// but did not resolve the geodesic (a long move: see `geodesic::collocation::continuation`).
     Collocation,
 }
 

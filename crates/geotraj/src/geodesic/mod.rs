@@ -6,18 +6,9 @@
 //! paper's motion.
 
 mod boundary_value;
-mod chebyshev;
 mod collocation;
-mod collocation_newton;
-mod continuation;
-mod dopri5;
-mod frozen_linearization;
-mod initial_guess;
-mod integrator;
 mod length;
 mod path;
-mod rk4;
-mod sensitivity;
 mod shooting;
 mod singular_stop;
 mod state;
@@ -27,14 +18,16 @@ pub use boundary_value::{
     solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess,
     SolveReport, SolvedBy,
 };
-pub use chebyshev::ChebyshevGrid;
-pub use collocation::{solve_by_collocation, CollocationOptions, CollocationSolution};
-pub use continuation::solve_by_continuation;
-pub use dopri5::Dopri5Options;
-pub use initial_guess::{closed_form_initial_velocity, joint_line_velocity};
-pub use integrator::{integrate, integrate_on_grid, Integration, Integrator};
+pub use collocation::chebyshev::ChebyshevGrid;
+pub use collocation::continuation::solve_by_continuation;
+pub use collocation::preconditioned_iteration::{
+    solve_by_collocation, CollocationOptions, CollocationSolution,
+};
 pub use length::{joint_line_length, metric_speed, path_length};
 pub use path::{GeodesicPath, PathStep};
+pub use shooting::dopri5::Dopri5Options;
+pub use shooting::initial_guess::{closed_form_initial_velocity, joint_line_velocity};
+pub use shooting::integrator::{integrate, integrate_on_grid, Integration, Integrator};
 pub use singular_stop::{check_metric_rank, is_pure_pose, locate_singularity, pose_twist_weights};
 pub use state::PathState;
 pub use system::{GeodesicSystem, Guards};

@@ -1,7 +1,7 @@
 //! A geodesic as a dense path `s -> (q(s), dq/ds(s))` on `[0, 1]`: the integrator's steps with
 //! their continuous extension.
 
-use super::chebyshev::ChebyshevGrid;
+use super::collocation::chebyshev::ChebyshevGrid;
 use super::state::PathState;
 use crate::linalg::JointVector;
 

@@ -1,11 +1,11 @@
 //! The choice of integrator for the initial-value problem (the exponential map).
 
 use super::dopri5::{dopri5_on_grid, dopri5_path_on_grid, integrate_dopri5, Dopri5Options};
-use super::path::GeodesicPath;
 use super::rk4::{integrate_rk4, rk4_on_grid};
-use super::state::PathState;
-use super::system::GeodesicSystem;
 use crate::error::Error;
+use crate::geodesic::path::GeodesicPath;
+use crate::geodesic::state::PathState;
+use crate::geodesic::system::GeodesicSystem;
 
 /// How to integrate the geodesic equation over `s in [0, 1]`.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,5 +1,5 @@
 //! Newton's method on the collocation equations: the robust, costlier partner of the
-//! preconditioned iteration in [`super::collocation`], for moves on which that iteration does
+//! preconditioned iteration in [`super::preconditioned_iteration`], for moves on which that iteration does
 //! not contract.
 //!
 //! The unknowns are the interior node values `Q` (`N - 1` nodes of `n` joints) of one
@@ -54,7 +54,7 @@ pub(crate) struct NewtonLevel {
     /// Newton steps taken.
     pub iterations: usize,
     /// The last correction `|dQ|_inf` (rad or m), or the error left after it where the
-    /// steps converge linearly (as in [`super::collocation`]).
+    /// steps converge linearly (as in [`super::preconditioned_iteration`]).
     pub correction: f64,
 }
 
@@ -241,7 +241,9 @@ pub(crate) fn newton_collocate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geodesic::collocation::{solve_by_collocation, CollocationOptions};
+    use crate::geodesic::collocation::preconditioned_iteration::{
+        solve_by_collocation, CollocationOptions,
+    };
     use crate::robot::urdf::shared_panda;
 
     /// The benchmark's Panda move, on which the preconditioned iteration converges.

@@ -1,9 +1,9 @@
 //! The classical fourth-order Runge-Kutta method with a fixed step, as in the paper (section 6).
 
-use super::path::{GeodesicPath, PathStep};
-use super::state::PathState;
-use super::system::GeodesicSystem;
 use crate::error::Error;
+use crate::geodesic::path::{GeodesicPath, PathStep};
+use crate::geodesic::state::PathState;
+use crate::geodesic::system::GeodesicSystem;
 
 /// One RK4 step of length `h` from `(s, y)` with `f0 = f(s, y)`.
 pub fn rk4_step(

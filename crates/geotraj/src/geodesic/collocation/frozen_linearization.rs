@@ -269,7 +269,7 @@ fn divide_block(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geodesic::chebyshev::ChebyshevGrid;
+    use crate::geodesic::collocation::chebyshev::ChebyshevGrid;
 
     /// `X (D^2)^T - A X D^T` at the interior nodes for interior values `x` (zero ends).
     fn operator(grid: &ChebyshevGrid, a: &JointMatrix, x: &[JointVector]) -> Vec<JointVector> {

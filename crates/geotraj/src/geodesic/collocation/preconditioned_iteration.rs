@@ -27,7 +27,7 @@
 //! Chebyshev coefficients asks for, and stops when both the correction and the last
 //! coefficients are below the tolerance. It does not converge on every problem (long moves in
 //! strongly curved metrics, such as the pose metric in millimetres; near singularities): it then
-//! fails fast with [`Error::CollocationNoConvergence`], and [`super::solve_geodesic`] falls back to
+//! fails fast with [`Error::CollocationNoConvergence`], and [`crate::geodesic::solve_geodesic`] falls back to
 //! shooting.
 
 use super::chebyshev::{ChebyshevGrid, MAX_CACHED_DEGREE};
@@ -95,7 +95,7 @@ pub struct CollocationSolution {
     pub correction: f64,
     /// The size of the last two Chebyshev coefficients of `q`.
     pub tail: f64,
-    /// Newton solves of the continuation in the goal (`geodesic::continuation`), failed ones
+    /// Newton solves of the continuation in the goal (`geodesic::collocation::continuation`), failed ones
     /// too; 0 when the preconditioned iteration from the joint line solved it.
     pub continuation_solves: usize,
 }
@@ -776,7 +776,7 @@ pub(super) fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
 }
 
 /// Solves the geodesic from `q0` to `q1` by collocation (the method is described in the
-/// module docs of `geodesic::collocation`).
+/// module docs of `geodesic::collocation::preconditioned_iteration`).
 /// `speed_limit` bounds `|dq/ds|_inf` at the nodes (the runaway guard).
 ///
 /// Errors: [`Error::SingularMetric`] when `G` is singular at a node;

@@ -2,10 +2,10 @@
 //! continuous extension (Hairer, Norsett, Wanner, *Solving Ordinary Differential Equations I*,
 //! section II.5 and II.6; the coefficients of their code DOPRI5).
 
-use super::path::{GeodesicPath, PathStep};
-use super::state::PathState;
-use super::system::GeodesicSystem;
 use crate::error::Error;
+use crate::geodesic::path::{GeodesicPath, PathStep};
+use crate::geodesic::state::PathState;
+use crate::geodesic::system::GeodesicSystem;
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;

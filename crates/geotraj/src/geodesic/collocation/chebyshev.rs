@@ -1,6 +1,6 @@
 //! Polynomial interpolation on the Chebyshev-Lobatto points of `s in [0, 1]`: the nodes, the
 //! differentiation matrices, barycentric evaluation, the last Chebyshev coefficients and
-//! Clenshaw-Curtis quadrature. The spectral machinery of [`super::collocation`].
+//! Clenshaw-Curtis quadrature. The spectral machinery of [`super::preconditioned_iteration`].
 //!
 //! With `x_j = cos(j pi / N)` and `s_j = (1 - x_j) / 2`, `j = 0..N` (ascending in `s`), a
 //! function sampled at the nodes is represented by its degree-`N` interpolant. For the analytic

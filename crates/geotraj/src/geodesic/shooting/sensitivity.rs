@@ -2,9 +2,9 @@
 
 use super::dopri5::{integrate_dopri5, Dopri5Options};
 use super::integrator::{integrate_on_grid, Integrator};
-use super::state::PathState;
-use super::system::{GeodesicSystem, Guards};
 use crate::error::Error;
+use crate::geodesic::state::PathState;
+use crate::geodesic::system::{GeodesicSystem, Guards};
 use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::Metric;
 use crate::robot::Robot;

@@ -1,13 +1,13 @@
 //! Continuation in the goal: the collocation solve of a long move as a chain of Newton solves
 //! to goals along the joint line, each started from the geodesic before it.
 //!
-//! Why: the preconditioned collocation iteration ([`super::collocation`]) starts from the
+//! Why: the preconditioned collocation iteration ([`super::preconditioned_iteration`]) starts from the
 //! joint line and freezes the velocity coupling at the middle of the path. On long moves
 //! (joints travelling 2 to 4 rad between independent configurations) it does not contract,
 //! and shooting from the joint line's velocity stalls too: on 30 such moves per shared URDF,
 //! 20 to 26 of 30 were solved before this module, 3 to 11 of those only by shooting
 //! (`cargo run --release -p geotraj --example survey -- far`). Newton's method on the
-//! collocation equations ([`super::collocation_newton`]) keeps the coupling at every node, but
+//! collocation equations ([`super::newton`]) keeps the coupling at every node, but
 //! needs a start near the geodesic. The geodesic to `g(l) = q0 + l (q1 - q0)` moves
 //! continuously with `l` as long as no conjugate point is crossed, so the geodesic to `g(l)`,
 //! shifted by the joint line's change `s (g(l') - g(l))`, is such a start for the one to
@@ -23,10 +23,10 @@
 //! for shooting, whose adaptive steps resolve what one polynomial cannot.
 
 use super::chebyshev::ChebyshevGrid;
-use super::collocation::{
+use super::newton::{newton_collocate, NewtonLimits};
+use super::preconditioned_iteration::{
     grid_of, half_degree_tail, next_degree, regrid, CollocationOptions, CollocationSolution,
 };
-use super::collocation_newton::{newton_collocate, NewtonLimits};
 use crate::error::Error;
 use crate::linalg::JointVector;
 use crate::metric::Metric;
@@ -317,7 +317,7 @@ fn shifted_start(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geodesic::collocation::solve_by_collocation;
+    use crate::geodesic::collocation::preconditioned_iteration::solve_by_collocation;
     use crate::robot::urdf::shared_panda;
 
     /// A long Panda move (joints 3, 5 and 7 travel 2.1 to 3.1 rad) on which the

@@ -5,18 +5,18 @@
 //! the shooting map on a frozen coarse step sequence ([`super::sensitivity`]), kept up to date
 //! by Broyden's updates while they converge fast.
 
-use super::boundary_value::{
-    BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess, SolveReport, SolvedBy,
-};
 use super::dopri5::Dopri5Options;
 use super::initial_guess::{closed_form_initial_velocity, joint_line_velocity};
 use super::integrator::{integrate, integrate_path_on_grid, Integration, Integrator};
-use super::path::GeodesicPath;
 use super::sensitivity::{broyden_update, shooting_jacobian};
-use super::singular_stop::locate_singularity;
-use super::state::PathState;
-use super::system::{GeodesicSystem, Guards};
 use crate::error::Error;
+use crate::geodesic::boundary_value::{
+    BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess, SolveReport, SolvedBy,
+};
+use crate::geodesic::path::GeodesicPath;
+use crate::geodesic::singular_stop::locate_singularity;
+use crate::geodesic::state::PathState;
+use crate::geodesic::system::{GeodesicSystem, Guards};
 use crate::linalg::{JointMatrix, JointVector, Lu};
 use crate::metric::Metric;
 use crate::robot::Robot;
@@ -88,7 +88,7 @@ fn residual_of(path: &GeodesicPath, q1: &JointVector) -> JointVector {
 
 /// Newton on the shooting map from the requested start; `line_failure` receives the located
 /// failure of the closed-form (straight-line) start, if it failed.
-pub(super) fn shoot_with_newton(
+pub(crate) fn shoot_with_newton(
     robot: &Robot,
     metric: &Metric,
     q0: &JointVector,
