@@ -184,8 +184,12 @@ pub fn plan_summary(f: &PlanFacts) -> String {
             );
         }
     }
-    if let Some(e) = &rep.collocation_failure {
-        let _ = writeln!(s, "collocation failed  {e}; solved by shooting");
+    for failure in &rep.failures {
+        let _ = writeln!(
+            s,
+            "attempt failed      {}: {}",
+            failure.attempt, failure.error
+        );
     }
     let _ = writeln!(
         s,

@@ -3,7 +3,7 @@
 //! exact special case (the joint metric), its residual against `G a + b`, and its failures.
 
 use geotraj::geodesic::{
-    solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, Geodesic, SolvedBy,
+    solve_geodesic, Attempt, BoundaryValueMethod, BoundaryValueOptions, Geodesic, SolvedBy,
 };
 use geotraj::metric::{
     geodesic_residual, geodesic_terms, JointMetric, Metric, MetricTerm, ResidualGeometry,
@@ -241,14 +241,20 @@ fn collocation_that_does_not_contract_is_an_error_and_auto_falls_back_to_shootin
     let mixed = pose.plus(1e-3, MetricTerm::Kinetic);
     let g = solve_geodesic(&robot, &mixed, &q0, &q1, &BoundaryValueOptions::default()).unwrap();
     assert_eq!(g.report.method, SolvedBy::Shooting);
-    assert!(
-        matches!(
-            g.report.collocation_failure,
-            Some(Error::CollocationNoConvergence { .. })
-        ),
+    // The collocation iteration and the continuation after it both failed to converge.
+    let attempts: Vec<Attempt> = g.report.failures.iter().map(|f| f.attempt).collect();
+    assert_eq!(
+        attempts.get(..2),
+        Some(&[Attempt::Collocation, Attempt::Continuation][..]),
         "{:?}",
-        g.report.collocation_failure
+        g.report.failures
     );
+    for f in &g.report.failures[..2] {
+        assert!(
+            matches!(f.error, Error::CollocationNoConvergence { .. }),
+            "{f:?}"
+        );
+    }
     assert!(g.report.residual <= 1e-10);
 }
 

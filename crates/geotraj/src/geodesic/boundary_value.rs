@@ -10,7 +10,7 @@ use super::shooting::integrator::Integrator;
 use super::shooting::newton::shoot_with_newton;
 use super::singular_stop::{check_metric_rank, locate_singularity};
 use super::system::Guards;
-use crate::error::Error;
+use crate::error::{Attempt, AttemptFailure, Error};
 use crate::linalg::JointVector;
 use crate::metric::{Metric, MetricTerm};
 use crate::robot::Robot;
@@ -109,8 +109,9 @@ pub struct SolveReport {
     pub evaluations: usize,
     /// The method that produced the path.
     pub method: SolvedBy,
-    /// Why collocation was abandoned for shooting, if it was.
-    pub collocation_failure: Option<Error>,
+    /// The attempts that failed before the one that produced the path, first tried first
+    /// (empty when the first attempt succeeded).
+    pub failures: Vec<AttemptFailure>,
 }
 
 /// The method that produced a geodesic.
@@ -147,13 +148,16 @@ pub struct Geodesic {
 
 /// Solves the geodesic boundary-value problem from `q0` to `q1` in `metric`.
 ///
-/// With [`BoundaryValueMethod::Auto`] and a kinetic term (or with
-/// [`BoundaryValueMethod::Collocation`]) it runs the preconditioned collocation from the joint
-/// line ([`super::solve_by_collocation`]); where that does not converge (long moves), Newton
+/// The methods tried, in order ([`Attempt`]; the list is fixed by the metric and the options):
+/// with [`BoundaryValueMethod::Auto`] and a kinetic term (or with
+/// [`BoundaryValueMethod::Collocation`]) the preconditioned collocation from the joint line
+/// ([`super::solve_by_collocation`]), then, where that does not converge (long moves), Newton
 /// collocation with continuation in the goal ([`super::solve_by_continuation`]). With `Auto`,
-/// where that fails or one polynomial of the highest degree does not resolve the geodesic,
-/// shooting follows: from that polynomial's initial velocity ([`GuessUsed::Collocation`]) if
-/// there is one, then from the usual starts. The report says which.
+/// where those fail, shooting follows: from the initial velocity of the continuation's
+/// polynomial ([`GuessUsed::Collocation`]) where one solved the collocation equations without
+/// resolving the geodesic, then from the usual start. Otherwise shooting alone. The first
+/// attempt that succeeds gives the geodesic; the report lists the failures before it
+/// ([`SolveReport::failures`]).
 ///
 /// The first integration from the closed-form start follows the straight tool line
 /// (design.md section 4), so it doubles as the scan of that line for singularities: when it
@@ -163,7 +167,9 @@ pub struct Geodesic {
 /// Errors: wrong lengths or non-finite values, invalid metric or options, a pose-only metric
 /// on a robot with more than 6 joints ([`Error::RankDeficientMetric`]), a singularity that no
 /// damped Newton step avoids ([`Error::Singularity`], with the runaway or singular-metric stop
-/// as its cause), and non-convergence (with the residual).
+/// as its cause), and non-convergence: the one method's error when only one was tried (or
+/// only collocation was asked for), [`Error::Unsolved`] with every attempt's failure when
+/// shooting did not converge after collocation failed.
 pub fn solve_geodesic(
     robot: &Robot,
     metric: &Metric,
@@ -181,123 +187,135 @@ pub fn solve_geodesic(
         "positive and finite",
         options.tolerance,
     )?;
-    // Where the collocation with continuation solved the goal but could not resolve it in one
-    // polynomial, its initial velocity is shooting's start.
-    let mut shooting_start = None;
-    let collocation_failure = match choose_method(metric, options) {
-        BoundaryValueMethod::Shooting | BoundaryValueMethod::Auto => None,
-        BoundaryValueMethod::Collocation => {
-            Error::require_positive(
-                "collocation tolerance",
-                "positive and finite",
-                options.collocation.tolerance,
-            )?;
-            let speed_limit = options.guards.runaway_factor * q1.sub(&q0).max_abs().max(1e-3);
-            let collocation = &options.collocation;
-            let solved =
-                match solve_by_collocation(robot, metric, &q0, &q1, collocation, speed_limit) {
-                    Err(Error::CollocationNoConvergence { .. }) => {
-                        let acceptable = options.tolerance;
-                        match continue_to_goal(
-                            robot,
-                            metric,
-                            &q0,
-                            &q1,
-                            collocation,
-                            acceptable,
-                            speed_limit,
-                        ) {
-                            Ok(Continued::Resolved(c)) => Ok(c),
-                            Ok(Continued::Unresolved { solution, error }) => {
-                                shooting_start = Some(solution.v[0]);
-                                Err(error)
-                            }
-                            Err(e) => Err(e),
-                        }
-                    }
-                    other => other,
-                };
-            match solved {
-                Ok(c) => return Ok(collocated(c, q1)),
-                Err(e) if options.method == BoundaryValueMethod::Collocation => {
-                    return Err(match e {
-                        e @ Error::SingularMetric { .. } => {
-                            locate_singularity(robot, metric, e, false)
-                        }
-                        e => e,
-                    })
-                }
-                Err(e) => Some(e),
-            }
-        }
-    };
+    let attempts = attempts(metric, options);
+    if attempts.contains(&Attempt::Collocation) {
+        Error::require_positive(
+            "collocation tolerance",
+            "positive and finite",
+            options.collocation.tolerance,
+        )?;
+    }
+    let speed_limit = options.guards.runaway_factor * q1.sub(&q0).max_abs().max(1e-3);
+    let mut failures: Vec<AttemptFailure> = Vec::new();
+    // The initial velocity of the continuation's unresolved polynomial, a start for shooting.
+    let mut collocation_start = None;
+    // The located stop of the straight tool line (the closed-form start), if it stopped.
     let mut line_failure = None;
-    let seeded = match shooting_start {
-        // The collocation's start, with the closed form and the joint line behind it.
-        Some(v0) if options.initial_guess == InitialGuess::ClosedForm => {
-            let from_collocation = BoundaryValueOptions {
-                initial_guess: InitialGuess::Given(v0),
-                ..*options
-            };
-            shoot_with_newton(
-                robot,
-                metric,
-                &q0,
-                &q1,
-                &from_collocation,
-                &mut line_failure,
-            )
-            .map(|mut g| {
-                g.report.guess = GuessUsed::Collocation;
-                g
+    for &attempt in attempts {
+        let outcome = match attempt {
+            Attempt::Collocation => {
+                solve_by_collocation(robot, metric, &q0, &q1, &options.collocation, speed_limit)
+                    .map(|c| collocated(c, q1))
+            }
+            Attempt::Continuation => {
+                let after_collocation = matches!(
+                    failures.last(),
+                    Some(AttemptFailure {
+                        attempt: Attempt::Collocation,
+                        error: Error::CollocationNoConvergence { .. },
+                    })
+                );
+                if !after_collocation {
+                    continue;
+                }
+                match continue_to_goal(
+                    robot,
+                    metric,
+                    &q0,
+                    &q1,
+                    &options.collocation,
+                    options.tolerance,
+                    speed_limit,
+                ) {
+                    Ok(Continued::Resolved(c)) => Ok(collocated(c, q1)),
+                    Ok(Continued::Unresolved { solution, error }) => {
+                        collocation_start = Some(solution.v[0]);
+                        Err(error)
+                    }
+                    Err(e) => Err(e),
+                }
+            }
+            Attempt::ShootingFromCollocation => {
+                let Some(v0) = collocation_start else {
+                    continue;
+                };
+                let from_collocation = BoundaryValueOptions {
+                    initial_guess: InitialGuess::Given(v0),
+                    ..*options
+                };
+                shoot_with_newton(robot, metric, &q0, &q1, &from_collocation, &mut None)
+                    .map(|mut g| {
+                        g.report.guess = GuessUsed::Collocation;
+                        g
+                    })
+                    .map_err(|e| locate_singularity(robot, metric, e, false))
+            }
+            Attempt::Shooting => {
+                match shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure) {
+                    Ok(g) => Ok(g),
+                    Err(
+                        e @ (Error::Runaway { .. }
+                        | Error::SingularMetric { .. }
+                        | Error::NoConvergence { .. }),
+                    ) => Err(match line_failure.take() {
+                        Some(located @ Error::Singularity { .. }) => located,
+                        _ => locate_singularity(robot, metric, e, false),
+                    }),
+                    // Not a failure of the method: an invalid start or option.
+                    Err(e) => return Err(e),
+                }
+            }
+        };
+        match outcome {
+            Ok(mut g) => {
+                g.report.failures = failures;
+                return Ok(g);
+            }
+            Err(error) => failures.push(AttemptFailure { attempt, error }),
+        }
+    }
+    Err(final_error(robot, metric, failures))
+}
+
+/// The error of a solve in which every attempt in `failures` (in order) failed:
+/// [`Error::Unsolved`] with every failure when shooting did not converge after collocation
+/// failed; otherwise the last attempt's error, a singular `G` located (shooting's errors
+/// already are).
+fn final_error(robot: &Robot, metric: &Metric, mut failures: Vec<AttemptFailure>) -> Error {
+    let shooting_after_collocation = failures.len() > 1
+        && matches!(
+            failures.last(),
+            Some(AttemptFailure {
+                attempt: Attempt::Shooting,
+                error: Error::NoConvergence { .. },
             })
-            .ok()
-        }
-        _ => None,
-    };
-    let shot = match seeded {
-        Some(g) => Ok(g),
-        None => shoot_with_newton(robot, metric, &q0, &q1, options, &mut line_failure),
-    };
-    match shot {
-        Ok(mut g) => {
-            g.report.collocation_failure = collocation_failure;
-            Ok(g)
-        }
-        Err(
-            e
-            @ (Error::Runaway { .. } | Error::SingularMetric { .. } | Error::NoConvergence { .. }),
-        ) => {
-            let e = match line_failure {
-                Some(located @ Error::Singularity { .. }) => located,
-                _ => locate_singularity(robot, metric, e, false),
-            };
-            Err(with_collocation_failure(e, collocation_failure))
-        }
-        Err(e) => Err(e),
+        );
+    if shooting_after_collocation {
+        return Error::Unsolved { attempts: failures };
+    }
+    match failures.pop() {
+        Some(AttemptFailure {
+            error: e @ Error::SingularMetric { .. },
+            ..
+        }) => locate_singularity(robot, metric, e, false),
+        Some(last) => last.error,
+        None => Error::Unsolved { attempts: failures },
     }
 }
 
-/// Shooting's non-convergence, with the collocation failure that made shooting the fallback
-/// appended to its detail (so that the error says both methods were tried, and why each
-/// stopped); any other error as it is.
-fn with_collocation_failure(e: Error, collocation_failure: Option<Error>) -> Error {
-    match (e, collocation_failure) {
-        (
-            Error::NoConvergence {
-                iterations,
-                residual,
-                tolerance,
-                detail,
-            },
-            Some(first),
-        ) => Error::NoConvergence {
-            iterations,
-            residual,
-            tolerance,
-            detail: format!("{detail}; shooting was the fallback after this: {first}"),
+/// The attempts of [`solve_geodesic`] for `metric` and `options`, in order.
+fn attempts(metric: &Metric, options: &BoundaryValueOptions) -> &'static [Attempt] {
+    use Attempt::*;
+    match choose_method(metric, options) {
+        BoundaryValueMethod::Shooting | BoundaryValueMethod::Auto => &[Shooting],
+        BoundaryValueMethod::Collocation => match options.method {
+            BoundaryValueMethod::Collocation => &[Collocation, Continuation],
+            // Seeding shooting from the collocation replaces the closed-form start only.
+            _ if options.initial_guess == InitialGuess::ClosedForm => {
+                &[Collocation, Continuation, ShootingFromCollocation, Shooting]
+            }
+            _ => &[Collocation, Continuation, Shooting],
         },
-        (e, _) => e,
     }
 }
 
@@ -343,7 +361,7 @@ fn collocated(c: CollocationSolution, goal: JointVector) -> Geodesic {
                 tail: c.tail,
                 continuation_solves: c.continuation_solves,
             },
-            collocation_failure: None,
+            failures: Vec::new(),
         },
     }
 }

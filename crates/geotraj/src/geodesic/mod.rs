@@ -32,6 +32,8 @@ pub use singular_stop::{check_metric_rank, is_pure_pose, locate_singularity, pos
 pub use state::PathState;
 pub use system::{GeodesicSystem, Guards};
 
+pub use crate::error::{Attempt, AttemptFailure};
+
 use crate::error::Error;
 use crate::metric::Metric;
 use crate::robot::Robot;

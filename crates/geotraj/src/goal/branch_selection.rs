@@ -184,6 +184,7 @@ fn metric_failure(e: &Error) -> bool {
         Error::SingularMetric { .. }
             | Error::Runaway { .. }
             | Error::NoConvergence { .. }
+            | Error::Unsolved { .. }
             | Error::StepSizeUnderflow { .. }
     )
 }

@@ -304,7 +304,7 @@ pub(crate) fn shoot_with_newton(
             steps,
             evaluations,
             method: SolvedBy::Shooting,
-            collocation_failure: None,
+            failures: Vec::new(),
         },
     })
 }

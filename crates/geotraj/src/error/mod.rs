@@ -1,5 +1,9 @@
 //! Errors: every failure the library can report, each with the numbers that explain it.
 
+mod attempt;
+
+pub use attempt::{Attempt, AttemptFailure};
+
 use crate::ik::{Branch, IkError, Singularities};
 use crate::pose::PoseError;
 use thiserror::Error;
@@ -392,6 +396,16 @@ pub enum Error {
         tolerance: f64,
         /// What stopped it.
         detail: String,
+    },
+    /// No attempt of [`crate::geodesic::solve_geodesic`] solved the boundary-value problem:
+    /// shooting did not converge after collocation failed. Each failure, in the order tried.
+    #[error(
+        "no method solved the boundary-value problem: {}",
+        attempt::describe_failures(attempts)
+    )]
+    Unsolved {
+        /// The attempts that failed, first tried first.
+        attempts: Vec<AttemptFailure>,
     },
     /// The collocation solve of the boundary-value problem did not converge (it does not
     /// contract, runs away, or needs a polynomial above the highest degree).
