@@ -1,11 +1,11 @@
 //! Continuation in the goal: the collocation solve of a long move as a chain of Newton solves
 //! to goals along the joint line, each started from the geodesic before it.
 //!
-//! Why: the preconditioned collocation iteration ([`super::preconditioned_iteration`]) starts from the
-//! joint line and freezes the velocity coupling at the middle of the path. On long moves
-//! (joints travelling 2 to 4 rad between independent configurations) it does not contract,
-//! and shooting from the joint line's velocity stalls too: on 30 such moves per shared URDF,
-//! 20 to 26 of 30 were solved before this module, 3 to 11 of those only by shooting
+//! Why: the preconditioned collocation iteration ([`super::preconditioned_iteration`]) starts
+//! from the joint line and freezes the velocity coupling at the middle of the path. On long
+//! moves (joints travelling 2 to 4 rad between independent configurations) it does not
+//! contract, and shooting from the joint line's velocity stalls too: without the continuation,
+//! 20 to 26 of 30 such moves per robot are solved, 3 to 11 of those only by shooting
 //! (`cargo run --release -p geotraj --example survey -- far`). Newton's method on the
 //! collocation equations ([`super::newton`]) keeps the coupling at every node, but
 //! needs a start near the geodesic. The geodesic to `g(l) = q0 + l (q1 - q0)` moves
@@ -24,9 +24,8 @@
 
 use super::chebyshev::ChebyshevGrid;
 use super::newton::{newton_collocate, NewtonLimits};
-use super::preconditioned_iteration::{
-    grid_of, half_degree_tail, next_degree, regrid, CollocationOptions, CollocationSolution,
-};
+use super::preconditioned_iteration::{CollocationOptions, CollocationSolution};
+use super::refinement::{grid_of, half_degree_tail, next_degree, regrid};
 use crate::error::Error;
 use crate::linalg::JointVector;
 use crate::metric::Metric;
@@ -46,8 +45,7 @@ const SMALLEST_STEP: f64 = 1.0 / 64.0;
 /// The most Newton solves of the continuation, solved and failed together.
 const MOST_SOLVES: usize = 32;
 /// The most Newton steps of the continuation in all (each a dense LU: about 10 ms at degree 64
-/// for seven joints on the 2026-12-18 machine), so that a hopeless move hands over to shooting
-/// within seconds. The 120 long moves of `examples/survey.rs -- far` took 31 to 38 on average.
+/// for seven joints), so that a hopeless move hands over to shooting within seconds. The 120 long moves of `examples/survey.rs -- far` took 31 to 38 on average.
 const MOST_NEWTON_STEPS: usize = 200;
 
 /// How [`continue_to_goal`] ended.

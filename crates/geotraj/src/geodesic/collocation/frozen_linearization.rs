@@ -14,16 +14,11 @@
 //! [`RealEigen`] finds no well-conditioned eigenvector basis (a defective `A`, or a repeated
 //! eigenvalue such as the joint metric's `A = 0`), the real Schur form ([`RealSchur`]) is used
 //! instead, with one quasi-triangular back substitution per eigenvalue of the grid's operator.
-//! The position term `B = -G^{-1} dr/dq` (weaker, `|B| / pi^2`) was tried as inner sweeps: it saved
-//! two iterations of eleven but cost more than it saved (2.90 against 2.81 million instructions per
-//! solve), so it is left out. Frozen at the middle too and swept once or twice per step (measured
-//! again in the fourth session), it lowered the degree-10 contraction from about 0.05 to 0.03 but
-//! not the iteration count, and left the degree-20 contraction (0.026) as it was: what limits the
-//! fine grid is neither `B` there nor the accuracy of `G^{-1}` (exact `G` at every degree-10 node
-//! changed nothing either). Neither is the node-to-node variation of `A` (measured in the sixth
-//! session: exact `A` at every node, applied by inner sweeps, left both contractions as they were;
-//! exact `A` and `B` at every node, a full Newton step, made it 7 iterations instead of 9, at the
-//! cost of `n` more residuals per node).
+//! The position term `B = -G^{-1} dr/dq` is weaker (`|B| / pi^2`) and left out: applied by inner
+//! sweeps it saves an iteration or two but costs more than it saves, and it does not lower the
+//! contraction on the finer grids, which neither the accuracy of `G^{-1}` nor the node-to-node
+//! variation of `A` limits either. Exact `A` and `B` at every node (a full Newton step,
+//! [`super::newton`]) saves a few iterations at the cost of `n` more residuals per node.
 
 use super::chebyshev::{apply, DriftOperator};
 use crate::linalg::complex::{complex_mul, complex_recip, Complex};

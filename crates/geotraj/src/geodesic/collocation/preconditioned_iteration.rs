@@ -30,10 +30,12 @@
 //! fails fast with [`Error::CollocationNoConvergence`], and [`crate::geodesic::solve_geodesic`] falls back to
 //! shooting.
 
+use super::anderson::Anderson;
 use super::chebyshev::{ChebyshevGrid, MAX_CACHED_DEGREE};
 use super::frozen_linearization::{velocity_coupling, FrozenCoupling, FrozenSolver};
+use super::refinement::{grid_of, half_degree_tail, next_degree, regrid};
 use crate::error::Error;
-use crate::linalg::cholesky::{inverse_factored, solve_factored};
+use crate::linalg::cholesky::inverse_factored;
 use crate::linalg::instruction_set::fastest;
 use crate::linalg::joint_vector::max_abs_of;
 use crate::linalg::spd_inverse::spd_inverse_in_place;
@@ -75,8 +77,6 @@ const START_DEGREE: usize = 10;
 const DIVERGENCE_RATIO: f64 = 0.9;
 /// Iterations at the start degree before divergence is judged.
 const GRACE_ITERATIONS: usize = 4;
-/// Columns of Anderson's history.
-const ANDERSON_DEPTH: usize = 3;
 
 /// A converged collocation solution.
 #[derive(Clone, Debug)]
@@ -104,125 +104,6 @@ pub struct CollocationSolution {
 struct Level {
     iterations: usize,
     correction: f64,
-}
-
-/// Anderson mixing of the fixed-point map `x -> x + f(x)` with a short history; its buffers
-/// are reused from one iteration to the next.
-struct Anderson {
-    /// Differences of successive iterates and of successive corrections, oldest first.
-    dx: Vec<Vec<f64>>,
-    df: Vec<Vec<f64>>,
-    /// The previous iterate and correction, once there is one.
-    last_x: Vec<f64>,
-    last_f: Vec<f64>,
-    has_last: bool,
-}
-
-impl Anderson {
-    fn new(len: usize) -> Anderson {
-        Anderson {
-            dx: Vec::with_capacity(ANDERSON_DEPTH),
-            df: Vec::with_capacity(ANDERSON_DEPTH),
-            last_x: vec![0.0; len],
-            last_f: vec![0.0; len],
-            has_last: false,
-        }
-    }
-
-    /// Replaces `x` by the next iterate from `x` and its correction `f`:
-    /// `x + f - (dX + dF) gamma` with `gamma = argmin |f - dF gamma|`.
-    fn advance(&mut self, x: &mut [f64], f: &[f64]) {
-        if self.has_last {
-            let (mut dx, mut df) = if self.dx.len() == ANDERSON_DEPTH {
-                (self.dx.remove(0), self.df.remove(0))
-            } else {
-                (vec![0.0; x.len()], vec![0.0; x.len()])
-            };
-            for (d, (a, b)) in dx.iter_mut().zip(x.iter().zip(&self.last_x)) {
-                *d = a - b;
-            }
-            for (d, (a, b)) in df.iter_mut().zip(f.iter().zip(&self.last_f)) {
-                *d = a - b;
-            }
-            self.dx.push(dx);
-            self.df.push(df);
-        }
-        self.last_x.copy_from_slice(x);
-        self.last_f.copy_from_slice(f);
-        self.has_last = true;
-        for (a, b) in x.iter_mut().zip(f) {
-            *a += b;
-        }
-        if let Some(gamma) = least_squares(&self.df, f) {
-            for ((g, dx), df) in gamma.iter().zip(&self.dx).zip(&self.df) {
-                for ((o, a), b) in x.iter_mut().zip(dx).zip(df) {
-                    *o -= g * (a + b);
-                }
-            }
-        }
-    }
-
-    fn reset(&mut self) {
-        self.dx.clear();
-        self.df.clear();
-        self.has_last = false;
-    }
-
-    fn is_empty(&self) -> bool {
-        self.dx.is_empty()
-    }
-}
-
-/// `x . y` in four interleaved partial sums (a reduction the compiler can keep in vector
-/// registers; the order of the additions differs from a sequential sum only by rounding).
-fn dot(x: &[f64], y: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (xc, yc) = (x.chunks_exact(4), y.chunks_exact(4));
-    let tail: f64 = xc
-        .remainder()
-        .iter()
-        .zip(yc.remainder())
-        .map(|(p, q)| p * q)
-        .sum();
-    for (a, b) in xc.zip(yc) {
-        for l in 0..4 {
-            acc[l] += a[l] * b[l];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
-}
-
-/// `argmin |b - sum_j gamma_j a_j|` by the normal equations (at most [`ANDERSON_DEPTH`]
-/// columns); `None` without columns or when they are (nearly) dependent.
-fn least_squares(a: &[Vec<f64>], b: &[f64]) -> Option<JointVector> {
-    let m = a.len();
-    if m == 0 {
-        return None;
-    }
-    let mut g = JointMatrix::zeros(m);
-    let mut rhs = JointVector::zeros(m);
-    for i in 0..m {
-        for j in i..m {
-            let v = dot(&a[i], &a[j]);
-            g.set(i, j, v);
-            g.set(j, i, v);
-        }
-        rhs[i] = dot(&a[i], b);
-    }
-    let mut l = g;
-    let scale = (0..m).map(|i| g.get(i, i)).fold(0.0, f64::max);
-    if scale <= 0.0 || !scale.is_finite() {
-        return None;
-    }
-    crate::linalg::cholesky::factor_in_place(&mut l).ok()?;
-    // Reject a history whose normal matrix is close to singular.
-    let min_pivot = (0..m)
-        .map(|i| l.get(i, i) * l.get(i, i))
-        .fold(f64::INFINITY, f64::min);
-    if min_pivot < 1e-12 * scale {
-        return None;
-    }
-    Some(solve_factored(&l, &rhs))
 }
 
 /// `G` evaluated exactly at the nodes of a coarse grid along the path.
@@ -422,9 +303,9 @@ const REFRESH_DISTANCE: f64 = 1e-2;
 const METRIC_DEGREE: usize = 4;
 /// The same for the first samples, along the joint line: the first step moves the path far
 /// from them (see [`REFRESH_DISTANCE`]), and a cubic through them preconditions that step as
-/// well as a quartic (measured: the same iterations on the Panda's move and one evaluation
-/// fewer; over 30 random moves on each shared URDF, 2 to 4 fewer evaluations on average).
-/// Degree 2 saved one more on the Panda but lost a KR16 move to the shooting fallback.
+/// well as a quartic (the same iterations on the Panda's move and one evaluation fewer; over
+/// 30 random moves on each robot, 2 to 4 fewer evaluations on average). A quadratic does not
+/// precondition every move well enough: on a KR16 move collocation then fails.
 const FIRST_METRIC_DEGREE: usize = 3;
 
 impl<'a> Stage<'a> {
@@ -708,73 +589,6 @@ impl<'a> Stage<'a> {
     }
 }
 
-/// The grid of `degree`, as an error when it cannot be built.
-pub(super) fn grid_of(degree: usize, tolerance: f64) -> Result<&'static ChebyshevGrid, Error> {
-    ChebyshevGrid::cached(degree).ok_or_else(|| Error::CollocationNoConvergence {
-        iterations: 0,
-        correction: f64::INFINITY,
-        tolerance,
-        detail: format!("; no collocation grid of degree {degree}"),
-    })
-}
-
-/// The degree whose last coefficients should fall below `tolerance / 10`, from the geometric
-/// decay of the coefficients at `degree` (the tail `tail` at `degree` and `half_tail` at
-/// `degree / 2`); between `degree + 4` and `max`.
-pub(super) fn next_degree(
-    degree: usize,
-    tail: f64,
-    half_tail: f64,
-    tolerance: f64,
-    max: usize,
-) -> usize {
-    let low = degree + 4;
-    let guess = if tail > 0.0 && half_tail > tail {
-        let rate = (half_tail / tail).ln() / (degree - degree / 2) as f64;
-        let more = ((tail / (0.1 * tolerance)).ln() / rate).ceil();
-        if more.is_finite() && more > 0.0 {
-            degree + more as usize
-        } else {
-            low
-        }
-    } else {
-        2 * degree
-    };
-    guess.clamp(low, max.max(low))
-}
-
-/// The interpolant through `q` (on `grid`) at the nodes of `finer`, with the ends set
-/// exactly to `start` and `end`.
-pub(super) fn regrid(
-    grid: &ChebyshevGrid,
-    q: &[JointVector],
-    finer: &ChebyshevGrid,
-    start: &JointVector,
-    end: &JointVector,
-) -> Vec<JointVector> {
-    let mut out: Vec<JointVector> = finer
-        .nodes()
-        .iter()
-        .map(|&s| grid.interpolate(q, s))
-        .collect();
-    out[0] = *start;
-    out[finer.degree()] = *end;
-    out
-}
-
-/// The tail of the interpolant through `q` (on `grid`) re-sampled at half the degree.
-pub(super) fn half_degree_tail(grid: &ChebyshevGrid, q: &[JointVector]) -> f64 {
-    let half = grid.degree() / 2;
-    match ChebyshevGrid::cached(half) {
-        Some(h) => {
-            let values: Vec<JointVector> =
-                h.nodes().iter().map(|&s| grid.interpolate(q, s)).collect();
-            h.tail(&values)
-        }
-        None => f64::INFINITY,
-    }
-}
-
 /// Solves the geodesic from `q0` to `q1` by collocation (the method is described in the
 /// module docs of `geodesic::collocation::preconditioned_iteration`).
 /// `speed_limit` bounds `|dq/ds|_inf` at the nodes (the runaway guard).
@@ -855,39 +669,5 @@ pub fn solve_by_collocation(
         let q = regrid(stage.grid, &stage.q, grid, q0, q1);
         stage = stage.refine(grid, q);
         grace = 1;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn next_degree_follows_the_coefficient_decay() {
-        // Coefficients falling 10x per degree: 1e-6 at 10, 1e-1 at 5 -> 1e-13 near 17.
-        let d = next_degree(10, 1e-6, 1e-1, 1e-12, 128);
-        assert!((16..=18).contains(&d), "{d}");
-        // No decay information: double, within the limits.
-        assert_eq!(next_degree(10, 1e-6, 1e-7, 1e-12, 128), 20);
-        assert_eq!(next_degree(100, 1e-6, 1e-7, 1e-12, 128), 128);
-    }
-
-    #[test]
-    fn dot_equals_the_sequential_sum_for_every_length() {
-        for len in 0..14 {
-            let x: Vec<f64> = (0..len).map(|i| (i as f64 * 0.7).sin()).collect();
-            let y: Vec<f64> = (0..len).map(|i| (i as f64 * 0.3).cos()).collect();
-            let plain: f64 = x.iter().zip(&y).map(|(a, b)| a * b).sum();
-            assert!((dot(&x, &y) - plain).abs() < 1e-14, "length {len}");
-        }
-    }
-
-    #[test]
-    fn least_squares_rejects_dependent_columns() {
-        let a = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0]];
-        assert!(least_squares(&a, &[1.0, 1.0, 0.0]).is_none());
-        let a = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0]];
-        let g = least_squares(&a, &[1.0, 2.0, 3.0]).unwrap();
-        assert!((g[0] - 1.0).abs() < 1e-15 && (g[1] - 2.0).abs() < 1e-15);
     }
 }

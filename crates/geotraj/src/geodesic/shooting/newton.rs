@@ -23,14 +23,14 @@ use crate::robot::Robot;
 
 /// A residual above this counts as far from the goal (rad).
 const FAR_RESIDUAL: f64 = 1e-4;
-/// Where the coarse stage hands over to the requested integration (rad). Going on to 0.2 x the
-/// tolerance with the coarse integration made the Panda's solves slower (895 -> 1579
-/// right-hand-side evaluations on an ordinary move): its steps stall in the coarse noise.
+/// Where the coarse stage hands over to the requested integration (rad): closer to the goal
+/// its Newton steps stall in the coarse integration's own noise (on an ordinary Panda move,
+/// going on to 0.2 x the tolerance takes 1579 right-hand-side evaluations instead of 895).
 const COARSE_TARGET: f64 = 1e-8;
 
 /// A DOPRI5 integration with tolerance 1e-10 when the requested one is finer; `None` otherwise.
-/// (Measured on the Panda, pose + 1e-3 joint: 3783 right-hand-side evaluations, against 4953
-/// with 1e-8 and a hand-over at 1e-6.)
+/// (On the Panda with pose + 1e-3 joint: 3783 right-hand-side evaluations, against 4953 with a
+/// coarse tolerance of 1e-8 and a hand-over at 1e-6.)
 fn coarse_integrator(integrator: &Integrator) -> Option<Integrator> {
     const COARSE: f64 = 1e-10;
     match integrator {
