@@ -13,6 +13,7 @@
 //! The library never prints and never panics on user input: every failure is an [`Error`].
 
 pub mod baselines;
+pub mod branch;
 pub mod dynamics;
 pub mod error;
 pub mod geodesic;

@@ -162,7 +162,7 @@ fn the_rs06l_wrist_angle_is_joint_5() {
     for _ in 0..20 {
         let mut q: Vec<f64> = (0..6).map(|_| rng.random_range(-2.5..2.5)).collect();
         q[4] = rng.random_range(-1.5..1.5);
-        let m = spherical_wrist_measures(&arm, &chain_frames(&robot, &q));
+        let m = spherical_wrist_measures(arm.wrist(), &chain_frames(&robot, &q));
         assert!(
             (m.wrist_angle - q[4].abs()).abs() < 1e-12,
             "{m:?} q5 = {}",

@@ -1,11 +1,14 @@
 //! Errors: every failure the library can report, each with the numbers that explain it.
 
 mod attempt;
+pub(crate) mod ik;
+mod pose;
 
 pub use attempt::{Attempt, AttemptFailure};
+pub use ik::{IkError, LimitViolation, ReachSide};
+pub use pose::PoseError;
 
-use crate::ik::{Branch, IkError, Singularities};
-use crate::pose::PoseError;
+use crate::branch::{Branch, Singularities, SingularityKind};
 use thiserror::Error;
 
 /// A robot description that cannot be a valid serial chain.
@@ -341,7 +344,7 @@ pub enum Error {
     )]
     Singularity {
         /// Which singularity.
-        kind: crate::kinematics::SingularityKind,
+        kind: SingularityKind,
         /// How close (the kind's unit: rad for the wrist, m for elbow and shoulder).
         closeness: f64,
         /// Path parameter in [0, 1] where the integration stopped.

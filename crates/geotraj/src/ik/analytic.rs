@@ -16,7 +16,7 @@
 //!    R4 R5 w6`: two roots (NoFlip and Flip). **q6** (subproblem 1): `R6 = (R4 R5)^T R_w` applied
 //!    to a vector perpendicular to `w6`.
 //!
-//! Up to 2 x 2 x 2 = 8 solutions. The branch names are defined in [`super::branch`].
+//! Up to 2 x 2 x 2 = 8 solutions. The branch names are defined in [`crate::branch`].
 //!
 //! **Reach.** When the wrist centre is out of reach the error gives the distance by which it
 //! misses the reachable set, measured in the plane of the arm (perpendicular to axis 2, after
@@ -25,13 +25,13 @@
 //! to the wrist-centre workspace. A wrist centre too close to axis 1 for a shoulder offset
 //! (PUMA) is reported as inside by `offset - distance from axis 1` (m).
 
-use super::branch::{Branch, Elbow, Shoulder, Singularities, Wrist};
-use super::error::{IkError, LimitViolation, ReachSide};
 use super::spherical_wrist::SphericalWristArm;
 use super::subproblems::{
     harmonic_equation, perpendicular, point_rotation_angle, rotate_by, rotate_point_by,
     rotation_angle, rotation_to_distance, two_axis_rotation, Angle,
 };
+use crate::branch::{Branch, Elbow, Shoulder, Singularities, Wrist};
+use crate::error::{IkError, LimitViolation, ReachSide};
 use crate::robot::JointLimits;
 use nalgebra::{IsometryMatrix3, Matrix3, Vector3};
 use std::f64::consts::{PI, TAU};
@@ -165,10 +165,10 @@ pub fn branch_solutions(
 ) -> Result<BranchSolutions, IkError> {
     check_pose(pose)?;
     let opt = &arm.options;
-    let ax = &arm.axes;
+    let ax = &arm.wrist.axes;
     let w: [Vector3<f64>; 6] = std::array::from_fn(|i| ax[i].direction);
-    let c = arm.wrist_centre;
-    let p_w = pose.rotation * arm.wrist_centre_in_tool + pose.translation.vector;
+    let c = arm.wrist.wrist_centre;
+    let p_w = pose.rotation * arm.wrist.wrist_centre_in_tool + pose.translation.vector;
     let r_target = pose.rotation * arm.tool_zero_rotation_inverse;
     // R_target applied to axis 6 and to the reference perpendicular to it: all the wrist
     // needs of R_w = R123^T R_target.

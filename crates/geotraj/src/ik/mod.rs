@@ -1,6 +1,6 @@
 //! Inverse kinematics: tool pose -> joint configurations.
 //!
-//! - [`analytic_ik`]: every closed-form solution (up to 8 branches, named in [`branch`], plus
+//! - [`analytic_ik`]: every closed-form solution (up to 8 branches, named in [`crate::branch`], plus
 //!   their `2 pi` equivalents inside the limits) of a 6R arm with a spherical wrist
 //!   ([`SphericalWristArm`]: RS06L, PUMA 560, KUKA KR 6, ABB IRB 120; not UR arms);
 //!   [`branch_solutions`] is its allocation-free core, without limits.
@@ -11,16 +11,14 @@
 //! ROS-style position + quaternion or roll-pitch-yaw.
 
 pub mod analytic;
-pub mod branch;
-mod error;
 pub mod numerical;
 pub mod spherical_wrist;
 mod subproblems;
 
+pub use crate::branch::{Branch, Elbow, Shoulder, Singularities, Wrist};
+pub use crate::error::{IkError, LimitViolation, ReachSide};
 pub use analytic::{
     analytic_ik, branch_solutions, AnalyticIkSolutions, BranchSolution, BranchSolutions, IkSolution,
 };
-pub use branch::{Branch, Elbow, Shoulder, Singularities, Wrist};
-pub use error::{IkError, LimitViolation, ReachSide};
 pub use numerical::{numerical_ik, rotation_log, NumericalIkOptions, NumericalIkSolution};
 pub use spherical_wrist::{AnalyticIkOptions, SphericalWristArm};

@@ -13,7 +13,8 @@
 //! the box `[-pi, pi]` would trap the iteration at its faces). A step is accepted when it lowers `|e|`, and then `lambda` shrinks; otherwise
 //! `lambda` grows and the step is retried (each try counts as an iteration).
 
-use super::error::{require_positive, IkError};
+use crate::error::ik::require_positive;
+use crate::error::IkError;
 use crate::kinematics::{chain_frames, jacobian};
 use crate::linalg::{Cholesky, JointMatrix, JointVector};
 use crate::robot::{Joint, JointKind, Robot};

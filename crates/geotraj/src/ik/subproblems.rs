@@ -6,16 +6,8 @@
 //! `rot(w, theta)` about them; none allocates. Degenerate inputs (a vector on the axis) give a
 //! well-defined angle (0 from `atan2(0, 0)`) that the caller flags as a singularity.
 
+pub(crate) use crate::kinematics::Line;
 use nalgebra::Vector3;
-
-/// A line in space: unit direction and one point on it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Line {
-    /// Unit direction.
-    pub direction: Vector3<f64>,
-    /// A point on the line.
-    pub point: Vector3<f64>,
-}
 
 /// An angle with its cosine and sine, so that a rotation by it costs no trigonometry.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,7 +5,9 @@ mod frames;
 mod jacobian;
 mod motion;
 mod singularity;
+mod spherical_wrist;
 
+pub use crate::branch::SingularityKind;
 pub use frames::{chain_frames, forward_kinematics, ChainFrames};
 pub use jacobian::{jacobian, Jacobian};
 pub use motion::{
@@ -13,6 +15,8 @@ pub use motion::{
     VelocityTerms,
 };
 pub use singularity::{
-    classify_singularity, spherical_wrist_measures, weighted_singular_values, SingularityKind,
-    SingularityProximity, SphericalWristMeasures, TwistWeights, WeightedSingularValues,
+    classify_singularity, spherical_wrist_measures, weighted_singular_values, SingularityProximity,
+    SphericalWristMeasures, TwistWeights, WeightedSingularValues,
 };
+pub(crate) use spherical_wrist::Line;
+pub use spherical_wrist::SphericalWrist;

@@ -7,7 +7,7 @@
 //!   joint speed the pose metric needs for a tool motion: `|qd| <= |J qd|_W / sigma_min`.
 //!   Computed as the SVD of the fixed `MAX_JOINTS` x 6 matrix `(W^{1/2} J)^T` padded with zero rows
 //!   (zero rows change no singular value); no heap.
-//! - [`classify_singularity`]: for a 6R spherical-wrist arm ([`SphericalWristArm`]), the
+//! - [`classify_singularity`]: for a 6R spherical-wrist arm ([`SphericalWrist`]), the
 //!   nearest of the three classic singularities (Siciliano et al., *Robotics: Modelling,
 //!   Planning and Control*, 2009, section 3.3), each measured by the sine of the angle that
 //!   vanishes there:
@@ -26,58 +26,11 @@
 
 use super::frames::{chain_frames, ChainFrames};
 use super::jacobian::{jacobian, Jacobian};
-use crate::ik::{AnalyticIkOptions, SphericalWristArm};
+use super::spherical_wrist::SphericalWrist;
+use crate::branch::SingularityKind;
 use crate::linalg::MAX_JOINTS;
 use crate::robot::Robot;
 use nalgebra::{SMatrix, Vector3};
-use std::fmt;
-
-/// Which singularity a configuration is near.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum SingularityKind {
-    /// Axes 4 and 6 aligned (spherical wrist).
-    Wrist,
-    /// Arm stretched or folded.
-    Elbow,
-    /// Wrist centre in the plane of axes 1 and 2 (on axis 1 without shoulder offset).
-    Shoulder,
-    /// Not a 6R spherical-wrist arm: a kinematic singularity named by its lost direction.
-    Other,
-}
-
-impl fmt::Display for SingularityKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            SingularityKind::Wrist => "wrist",
-            SingularityKind::Elbow => "elbow",
-            SingularityKind::Shoulder => "shoulder",
-            SingularityKind::Other => "kinematic",
-        })
-    }
-}
-
-impl SingularityKind {
-    /// How far from the singularity `closeness` is, in words with units: the unit is the
-    /// kind's (see [`SingularityProximity::closeness`]).
-    pub fn describe_closeness(&self, closeness: f64) -> String {
-        match self {
-            SingularityKind::Wrist => {
-                format!("{closeness:.3e} rad (angle of axes 4 and 6 from aligned)")
-            }
-            SingularityKind::Elbow => format!(
-                "{:.3} mm (wrist centre from the edge of the elbow's reach)",
-                closeness * 1e3
-            ),
-            SingularityKind::Shoulder => format!(
-                "{:.3} mm (wrist centre from the plane of axes 1 and 2)",
-                closeness * 1e3
-            ),
-            SingularityKind::Other => {
-                format!("{closeness:.3e} (smallest singular value of the weighted Jacobian)")
-            }
-        }
-    }
-}
 
 /// The weights of `W = diag(linear I, angular I)`: `1 / L^2` and 2 for the pose metric.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,7 +117,7 @@ pub struct SphericalWristMeasures {
     pub wrist_centre: Vector3<f64>,
 }
 
-fn perpendicular_to(axis: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+pub(super) fn perpendicular_to(axis: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     v - axis * axis.dot(v)
 }
 
@@ -180,7 +133,7 @@ fn sine_between(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 /// The wrist, elbow and shoulder measures of `arm` at the configuration of `frames`
 /// (module docs). Allocates nothing.
 pub fn spherical_wrist_measures(
-    arm: &SphericalWristArm,
+    arm: &SphericalWrist,
     frames: &ChainFrames,
 ) -> SphericalWristMeasures {
     let c = frames
@@ -246,11 +199,16 @@ pub struct SingularityProximity {
     pub singular_values: WeightedSingularValues,
 }
 
+/// How far (m) the wrist axes may miss a common point, and the angle (rad) between axes 2 and
+/// 3 may be, for [`classify_singularity`] to treat an arm as a spherical-wrist arm (the
+/// default tolerance of the analytic inverse kinematics).
+const WRIST_TOLERANCE: f64 = 1e-9;
+
 /// The nearest singularity of `robot` at `q` with twist weights `w` (module docs): for a 6R
 /// spherical-wrist arm the wrist, elbow or shoulder singularity with the smallest sine, for
 /// any other arm [`SingularityKind::Other`].
 ///
-/// Builds the arm's [`SphericalWristArm`] geometry (a few forward kinematics and a small
+/// Builds the arm's [`SphericalWrist`] geometry (a few forward kinematics and a small
 /// allocation): meant for diagnosis, not for the ODE right-hand side.
 ///
 /// # Panics
@@ -258,7 +216,7 @@ pub struct SingularityProximity {
 pub fn classify_singularity(robot: &Robot, q: &[f64], w: TwistWeights) -> SingularityProximity {
     let frames = chain_frames(robot, q);
     let singular_values = weighted_singular_values(&jacobian(&frames), w);
-    match SphericalWristArm::new(robot, &AnalyticIkOptions::default()) {
+    match SphericalWrist::new(robot, WRIST_TOLERANCE) {
         Ok(arm) => {
             let m = spherical_wrist_measures(&arm, &frames);
             let candidates = [

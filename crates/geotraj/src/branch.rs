@@ -1,5 +1,6 @@
-//! Names of the up to eight analytic solutions of a 6R arm with a spherical wrist, and the
-//! singularities a goal can sit on.
+//! Names of the up to eight analytic solutions of a 6R arm with a spherical wrist, and of the
+//! singularities a goal or a path can meet: value types that the kinematics, the inverse
+//! kinematics and the errors share, depending on nothing else in the crate.
 //!
 //! The definitions are geometric and computed from the model, so they hold for any arm the
 //! analytic solver accepts. Notation: world axes `w1..w6` (as oriented in the model), `f` the
@@ -102,5 +103,52 @@ impl Singularities {
     /// True when the solution is on any singularity.
     pub fn any(&self) -> bool {
         self.shoulder || self.elbow || self.wrist
+    }
+}
+
+/// Which singularity a configuration is near.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SingularityKind {
+    /// Axes 4 and 6 aligned (spherical wrist).
+    Wrist,
+    /// Arm stretched or folded.
+    Elbow,
+    /// Wrist centre in the plane of axes 1 and 2 (on axis 1 without shoulder offset).
+    Shoulder,
+    /// Not a 6R spherical-wrist arm: a kinematic singularity named by its lost direction.
+    Other,
+}
+
+impl fmt::Display for SingularityKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            SingularityKind::Wrist => "wrist",
+            SingularityKind::Elbow => "elbow",
+            SingularityKind::Shoulder => "shoulder",
+            SingularityKind::Other => "kinematic",
+        })
+    }
+}
+
+impl SingularityKind {
+    /// How far from the singularity `closeness` is, in words with units: the unit is the
+    /// kind's (see [`crate::kinematics::SingularityProximity::closeness`]).
+    pub fn describe_closeness(&self, closeness: f64) -> String {
+        match self {
+            SingularityKind::Wrist => {
+                format!("{closeness:.3e} rad (angle of axes 4 and 6 from aligned)")
+            }
+            SingularityKind::Elbow => format!(
+                "{:.3} mm (wrist centre from the edge of the elbow's reach)",
+                closeness * 1e3
+            ),
+            SingularityKind::Shoulder => format!(
+                "{:.3} mm (wrist centre from the plane of axes 1 and 2)",
+                closeness * 1e3
+            ),
+            SingularityKind::Other => {
+                format!("{closeness:.3e} (smallest singular value of the weighted Jacobian)")
+            }
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! Why an inverse-kinematics call failed, with the numbers that explain it.
 
-use super::branch::Branch;
+use crate::branch::Branch;
 use thiserror::Error;
 
 /// One joint of one analytic solution that lies outside its position limits.
@@ -162,7 +162,7 @@ pub enum IkError {
     },
     /// An invalid joint vector (the seed of the numerical solver).
     #[error(transparent)]
-    Input(#[from] crate::error::Error),
+    Input(#[from] super::Error),
 }
 
 impl IkError {
