@@ -5,32 +5,32 @@
 //! the shooting map on a frozen coarse step sequence ([`super::sensitivity`]), kept up to date
 //! by Broyden's updates while they converge fast.
 
-use super::boundary_value::{
-    BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess, SolveReport, SolvedBy,
-};
 use super::dopri5::Dopri5Options;
 use super::initial_guess::{closed_form_initial_velocity, joint_line_velocity};
 use super::integrator::{integrate, integrate_path_on_grid, Integration, Integrator};
-use super::path::GeodesicPath;
 use super::sensitivity::{broyden_update, shooting_jacobian};
-use super::singular_stop::locate_singularity;
-use super::state::PathState;
-use super::system::{GeodesicSystem, Guards};
 use crate::error::Error;
+use crate::geodesic::boundary_value::{
+    BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess, SolveReport, SolvedBy,
+};
+use crate::geodesic::path::GeodesicPath;
+use crate::geodesic::singular_stop::locate_singularity;
+use crate::geodesic::state::PathState;
+use crate::geodesic::system::{GeodesicSystem, Guards};
 use crate::linalg::{JointMatrix, JointVector, Lu};
 use crate::metric::Metric;
 use crate::robot::Robot;
 
 /// A residual above this counts as far from the goal (rad).
 const FAR_RESIDUAL: f64 = 1e-4;
-/// Where the coarse stage hands over to the requested integration (rad). Going on to 0.2 x the
-/// tolerance with the coarse integration made the Panda's solves slower (895 -> 1579
-/// right-hand-side evaluations on an ordinary move): its steps stall in the coarse noise.
+/// Where the coarse stage hands over to the requested integration (rad): closer to the goal
+/// its Newton steps stall in the coarse integration's own noise (on an ordinary Panda move,
+/// going on to 0.2 x the tolerance takes 1579 right-hand-side evaluations instead of 895).
 const COARSE_TARGET: f64 = 1e-8;
 
 /// A DOPRI5 integration with tolerance 1e-10 when the requested one is finer; `None` otherwise.
-/// (Measured on the Panda, pose + 1e-3 joint: 3783 right-hand-side evaluations, against 4953
-/// with 1e-8 and a hand-over at 1e-6.)
+/// (On the Panda with pose + 1e-3 joint: 3783 right-hand-side evaluations, against 4953 with a
+/// coarse tolerance of 1e-8 and a hand-over at 1e-6.)
 fn coarse_integrator(integrator: &Integrator) -> Option<Integrator> {
     const COARSE: f64 = 1e-10;
     match integrator {
@@ -88,7 +88,7 @@ fn residual_of(path: &GeodesicPath, q1: &JointVector) -> JointVector {
 
 /// Newton on the shooting map from the requested start; `line_failure` receives the located
 /// failure of the closed-form (straight-line) start, if it failed.
-pub(super) fn shoot_with_newton(
+pub(crate) fn shoot_with_newton(
     robot: &Robot,
     metric: &Metric,
     q0: &JointVector,
@@ -304,7 +304,7 @@ pub(super) fn shoot_with_newton(
             steps,
             evaluations,
             method: SolvedBy::Shooting,
-            collocation_failure: None,
+            failures: Vec::new(),
         },
     })
 }

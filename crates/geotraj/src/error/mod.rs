@@ -1,7 +1,14 @@
 //! Errors: every failure the library can report, each with the numbers that explain it.
 
-use crate::ik::{Branch, IkError, Singularities};
-use crate::pose::PoseError;
+mod attempt;
+pub(crate) mod ik;
+mod pose;
+
+pub use attempt::{Attempt, AttemptFailure};
+pub use ik::{IkError, LimitViolation, ReachSide};
+pub use pose::PoseError;
+
+use crate::branch::{Branch, Singularities, SingularityKind};
 use thiserror::Error;
 
 /// A robot description that cannot be a valid serial chain.
@@ -337,7 +344,7 @@ pub enum Error {
     )]
     Singularity {
         /// Which singularity.
-        kind: crate::kinematics::SingularityKind,
+        kind: SingularityKind,
         /// How close (the kind's unit: rad for the wrist, m for elbow and shoulder).
         closeness: f64,
         /// Path parameter in [0, 1] where the integration stopped.
@@ -399,6 +406,16 @@ pub enum Error {
         tolerance: f64,
         /// What stopped it.
         detail: String,
+    },
+    /// No attempt of [`crate::geodesic::solve_geodesic`] solved the boundary-value problem:
+    /// shooting did not converge after collocation failed. Each failure, in the order tried.
+    #[error(
+        "no method solved the boundary-value problem: {}",
+        attempt::describe_failures(attempts)
+    )]
+    Unsolved {
+        /// The attempts that failed, first tried first.
+        attempts: Vec<AttemptFailure>,
     },
     /// The collocation solve of the boundary-value problem did not converge (it does not
     /// contract, runs away, or needs a polynomial above the highest degree).
