@@ -1,10 +1,11 @@
 //! The kinetic-energy metric on the real URDFs of `tests/data/robots`: conservation along its
 //! geodesics, zero inverse-dynamics torque, minimality against the joint line, and sums.
 
+use geotraj::details::geodesic::solve_by_collocation;
 use geotraj::dynamics::inverse_dynamics;
 use geotraj::geodesic::{
-    joint_line_length, path_length, solve_by_collocation, solve_geodesic, BoundaryValueOptions,
-    CollocationOptions, Guards, GuessUsed, SolveReport, SolvedBy,
+    joint_line_length, path_length, solve_geodesic, BoundaryValueOptions, CollocationOptions,
+    Guards, GuessUsed, SolveReport, SolvedBy,
 };
 use geotraj::metric::{
     christoffel_symbols, geodesic_terms, metric_tensor, JointMetric, Metric, MetricTerm,

@@ -1,6 +1,7 @@
 //! The geodesic right-hand side allocates nothing: a counting global allocator watches it.
 
-use geotraj::geodesic::{GeodesicSystem, Guards, PathState};
+use geotraj::details::geodesic::GeodesicSystem;
+use geotraj::geodesic::{Guards, PathState};
 use geotraj::kinematics::chain_frames;
 use geotraj::metric::{
     geodesic_acceleration, geodesic_derivatives, JointMetric, Metric, MetricTerm,

@@ -6,31 +6,30 @@
 //! paper's motion.
 
 mod boundary_value;
-mod collocation;
+pub(crate) mod collocation;
 mod length;
 mod path;
-mod shooting;
-mod singular_stop;
+pub(crate) mod shooting;
+pub(crate) mod singular_stop;
 mod state;
-mod system;
+pub(crate) mod system;
 
 pub use boundary_value::{
     solve_geodesic, BoundaryValueMethod, BoundaryValueOptions, Geodesic, GuessUsed, InitialGuess,
     SolveReport, SolvedBy,
 };
-pub use collocation::chebyshev::ChebyshevGrid;
-pub use collocation::continuation::solve_by_continuation;
-pub use collocation::preconditioned_iteration::{
-    solve_by_collocation, CollocationOptions, CollocationSolution,
-};
+pub use collocation::preconditioned_iteration::CollocationOptions;
 pub use length::{joint_line_length, metric_speed, path_length};
 pub use path::{GeodesicPath, PathStep};
 pub use shooting::dopri5::Dopri5Options;
-pub use shooting::initial_guess::{closed_form_initial_velocity, joint_line_velocity};
-pub use shooting::integrator::{integrate, integrate_on_grid, Integration, Integrator};
-pub use singular_stop::{check_metric_rank, is_pure_pose, locate_singularity, pose_twist_weights};
+pub use shooting::integrator::{Integration, Integrator};
 pub use state::PathState;
-pub use system::{GeodesicSystem, Guards};
+pub use system::Guards;
+
+// The solvers' pieces the crate uses by these short paths; `crate::details` re-exports them.
+pub(crate) use shooting::integrator::integrate;
+pub(crate) use singular_stop::{check_metric_rank, locate_singularity};
+pub(crate) use system::GeodesicSystem;
 
 pub use crate::error::{Attempt, AttemptFailure};
 

@@ -139,7 +139,8 @@ mod tests {
         coriolis_vector, gravity_torques, inverse_dynamics, mass_matrix, mass_matrix_and_coriolis,
         mass_matrix_to,
     };
-    use crate::geodesic::{solve_geodesic, BoundaryValueOptions, ChebyshevGrid, Geodesic};
+    use crate::geodesic::collocation::chebyshev::ChebyshevGrid;
+    use crate::geodesic::{solve_geodesic, BoundaryValueOptions, Geodesic};
     use crate::linalg::spd_inverse::spd_inverse_in_place;
     use crate::linalg::{JointMatrix, JointVector, RealSchur};
     use crate::metric::{
