@@ -28,7 +28,7 @@
 use std::fmt;
 
 /// Shoulder posture: which side of the plane through axis 1 parallel to axis 2 holds the
-/// wrist centre (see the [module docs](self)).
+/// wrist centre (see the docs of [`crate::ik`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Shoulder {
     /// The zero configuration's side.
@@ -37,7 +37,7 @@ pub enum Shoulder {
     Back,
 }
 
-/// Elbow posture (see the [module docs](self)).
+/// Elbow posture (see the docs of [`crate::ik`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Elbow {
     /// Elbow above the shoulder-wrist line in the Front posture.
@@ -46,7 +46,7 @@ pub enum Elbow {
     Down,
 }
 
-/// Wrist posture (see the [module docs](self)).
+/// Wrist posture (see the docs of [`crate::ik`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Wrist {
     /// `sin(q5 - q5_aligned) > 0`.

@@ -11,10 +11,10 @@ use std::fmt;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Attempt {
     /// The preconditioned collocation iteration from the joint line
-    /// ([`crate::geodesic::solve_by_collocation`]).
+    /// ([`crate::details::geodesic::solve_by_collocation`]).
     Collocation,
     /// Newton collocation with continuation in the goal
-    /// ([`crate::geodesic::solve_by_continuation`]); tried where the collocation iteration
+    /// ([`crate::details::geodesic::solve_by_continuation`]); tried where the collocation iteration
     /// did not converge.
     Continuation,
     /// Shooting from the initial velocity of the continuation's polynomial that solved the

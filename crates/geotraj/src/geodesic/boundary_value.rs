@@ -58,7 +58,7 @@ pub enum BoundaryValueMethod {
     Auto,
     /// Single shooting with damped Newton steps (the `geodesic::shooting` module).
     Shooting,
-    /// Chebyshev collocation only ([`super::solve_by_collocation`]); its failure is the error.
+    /// Chebyshev collocation only ([`crate::details::geodesic::solve_by_collocation`]); its failure is the error.
     Collocation,
 }
 
@@ -151,8 +151,8 @@ pub struct Geodesic {
 /// The methods tried, in order ([`Attempt`]; the list is fixed by the metric and the options):
 /// with [`BoundaryValueMethod::Auto`] and a kinetic term (or with
 /// [`BoundaryValueMethod::Collocation`]) the preconditioned collocation from the joint line
-/// ([`super::solve_by_collocation`]), then, where that does not converge (long moves), Newton
-/// collocation with continuation in the goal ([`super::solve_by_continuation`]). With `Auto`,
+/// ([`crate::details::geodesic::solve_by_collocation`]), then, where that does not converge (long moves), Newton
+/// collocation with continuation in the goal ([`crate::details::geodesic::solve_by_continuation`]). With `Auto`,
 /// where those fail, shooting follows: from the initial velocity of the continuation's
 /// polynomial ([`GuessUsed::Collocation`]) where one solved the collocation equations without
 /// resolving the geodesic, then from the usual start. Otherwise shooting alone. The first

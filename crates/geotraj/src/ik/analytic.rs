@@ -16,7 +16,7 @@
 //!    R4 R5 w6`: two roots (NoFlip and Flip). **q6** (subproblem 1): `R6 = (R4 R5)^T R_w` applied
 //!    to a vector perpendicular to `w6`.
 //!
-//! Up to 2 x 2 x 2 = 8 solutions. The branch names are defined in [`crate::branch`].
+//! Up to 2 x 2 x 2 = 8 solutions. The branch names are those of [`crate::ik::Branch`].
 //!
 //! **Reach.** When the wrist centre is out of reach the error gives the distance by which it
 //! misses the reachable set, measured in the plane of the arm (perpendicular to axis 2, after

@@ -1,6 +1,6 @@
 //! Inverse kinematics: tool pose -> joint configurations.
 //!
-//! - [`analytic_ik`]: every closed-form solution (up to 8 branches, named in [`crate::branch`], plus
+//! - [`analytic_ik`]: every closed-form solution (up to 8 branches, named by [`Branch`], plus
 //!   their `2 pi` equivalents inside the limits) of a 6R arm with a spherical wrist
 //!   ([`SphericalWristArm`]: RS06L, PUMA 560, KUKA KR 6, ABB IRB 120; not UR arms);
 //!   [`branch_solutions`] is its allocation-free core, without limits.

@@ -1,7 +1,7 @@
 //! The geometry the analytic solver needs, extracted once from a [`Robot`]: the joint axes at
 //! the zero configuration (the product-of-exponentials form `T(q) = e^[xi1 q1] ... e^[xi6 q6] M`,
 //! Murray, Li and Sastry 1994, section 3.2), the wrist centre, and the references that name the
-//! branches (see [`crate::branch`]).
+//! branches (see [`crate::ik::Branch`]).
 
 use super::subproblems::{perpendicular, rotation_angle, Angle};
 use crate::error::ik::require_positive;
