@@ -15,8 +15,7 @@ use nalgebra::Vector3;
 /// for NaN (as in every dynamics kernel here: callers validate their inputs once, as the CLI
 /// does with [`Robot::check_joint_values`]); a NaN `q` gives a NaN `M`.
 /// [`mass_matrix_to`] writes the same matrix into a buffer the caller keeps.
-// Inlined, the matrix is built where the caller keeps the result: one 1.2 kB copy fewer
-// (3.43k instructions for the Panda, against 3.68k as a call).
+// Inlined, the matrix is built where the caller keeps the result: one 1.2 kB copy fewer.
 #[inline]
 pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
     check_configuration(robot, q)?;
@@ -26,11 +25,9 @@ pub fn mass_matrix(robot: &Robot, q: &[f64]) -> Result<JointMatrix, Error> {
 }
 
 /// [`mass_matrix`] written into `m`, for loops that evaluate `M(q)` often: it saves zeroing a
-/// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints), for the
-/// Panda 3.31k instructions against 3.43k for `mass_matrix` inlined (3.68k as a call, which
-/// also copies the matrix out; that form took about 10% more time in the ninth session's
-/// alternating runs). `m` takes `robot.dof()` rows whatever its size before; on an error it is
-/// left as it was.
+/// [`JointMatrix`] (1.2 kB with room for [`crate::linalg::MAX_JOINTS`] joints) and copying it
+/// out. `m` takes `robot.dof()` rows whatever its size before; on an error it is left as it
+/// was.
 pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(), Error> {
     check_configuration(robot, q)?;
     if m.dim() != robot.dof() {
@@ -42,17 +39,9 @@ pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(
 }
 
 /// CRBA into `m` (already `robot.dof()` square) for a checked `robot` and `q`.
-// The closure, unlike the function item's call shim, can be marked `#[inline(always)]`, which
-// compiles CRBA into the chain's AVX copy (`crate::linalg::instruction_set`).
-#[allow(clippy::redundant_closure)]
 #[inline(always)]
 fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
-    SpatialChain::with(
-        robot,
-        q,
-        #[inline(always)]
-        |chain| composite_rigid_body_to(chain, m),
-    )
+    SpatialChain::with(robot, q, |chain| composite_rigid_body_to(chain, m))
 }
 
 /// The composite-rigid-body algorithm on a chain in one fixed frame: `M(q)` of the chain.
@@ -67,12 +56,7 @@ fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
 ///
 /// Table 6.2 as printed, in link coordinates, needs no world poses and keeps the links'
 /// inertias constant, but it carries each column's force down the chain: `n (n - 1) / 2`
-/// force transforms and `n - 1` inertia transforms. Written with the placements' sparsity
-/// (a quarter turn moves entries, a joint about `z` mixes two), it counted 4.1k-4.6k
-/// instructions for the Panda's `M` in the eighth session, against 3.87k for this form then
-/// (earlier link-frame variants: 5.2k-5.8k). With the dot products in lanes and the composite
-/// inertia kept by its ten parameters (tenth session), [`mass_matrix`] counts 3.68k as a call
-/// (3.83k before) and 3.43k inlined.
+/// force transforms and `n - 1` inertia transforms, more work than the fixed frame's sums.
 #[inline(always)]
 pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
     let mut m = JointMatrix::zeros(chain.dof());
@@ -83,8 +67,8 @@ pub fn composite_rigid_body(chain: &SpatialChain) -> JointMatrix {
 /// [`composite_rigid_body`] written into `m`, whose `n x n` entries it sets (all of them): each
 /// row in one store of its lanes, then the entries left of the diagonal copied from the rows
 /// above (`M` is symmetric). The lanes past `n` get `S_j . 0`: zero (of either sign) for a
-/// finite chain, NaN for a chain at a NaN `q` (clearing them after the rows cost 1% of `M`'s
-/// instructions, and inside them 7%).
+/// finite chain, NaN for a chain at a NaN `q` (left so rather than cleared, which costs time in
+/// every row).
 ///
 /// # Panics
 /// If `m` is not the chain's size.

@@ -6,7 +6,6 @@
 //! equations).
 
 use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, Complex};
-use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
 
@@ -36,13 +35,6 @@ impl RealSchur {
     /// result is not finite, or `T` is not quasi-triangular (two adjacent non-zero
     /// sub-diagonal entries).
     pub fn new(a: &JointMatrix) -> Option<RealSchur> {
-        fastest!(RealSchur::new_kernel(a))
-    }
-
-    /// [`RealSchur::new`], compiled into each copy of [`crate::linalg::instruction_set`]'s
-    /// kernels.
-    #[inline(always)]
-    fn new_kernel(a: &JointMatrix) -> Option<RealSchur> {
         let n = a.dim();
         let mut t = [[0.0; MAX_JOINTS]; MAX_JOINTS];
         for (i, row) in t.iter_mut().enumerate().take(n) {
