@@ -9,7 +9,6 @@ use crate::kinematics::ChainFrames;
 use crate::linalg::MAX_JOINTS;
 use crate::robot::Robot;
 use nalgebra::Vector3;
-use std::mem::MaybeUninit;
 
 /// Joint axes and link inertias of a robot at a configuration `q`, in the fixed frame with world
 /// axes and reference point `O` = the base link's origin (world coordinates relative to the
@@ -27,20 +26,18 @@ use std::mem::MaybeUninit;
 /// through the point `o_i` is `S_i = [z_i; (o_i - O) x z_i]` (revolute) or `[0; z_i]`
 /// (prismatic).
 ///
-/// The storage has room for [`MAX_JOINTS`] joints, of which the first `n` are written: the
-/// rest is left uninitialised rather than zeroed (zeroing 1.8 kB cost 2% of `M`'s instructions
-/// and about 6% of its time in alternating runs), and [`SpatialChain::axes`] and
-/// [`SpatialChain::bodies`] give only the written entries.
+/// The storage has room for [`MAX_JOINTS`] joints, of which the first `n` are used (the rest
+/// stays zero); [`SpatialChain::axes`] and [`SpatialChain::bodies`] give only those.
 #[derive(Clone, Copy)]
 pub struct SpatialChain {
-    /// Number of joints; entries `0..n` of `axis` and `body` are initialised.
+    /// Number of joints; entries `0..n` of `axis` and `body` are the chain's.
     n: usize,
     /// Reference point `O` of the Plücker coordinates: the base origin (world, m).
     pub reference: Vector3<f64>,
     /// Motion subspace `S_i` of joint `i`.
-    axis: [MaybeUninit<Motion>; MAX_JOINTS],
+    axis: [Motion; MAX_JOINTS],
     /// Link `i + 1` (the link joint `i` moves), whose spatial inertia about `O` is `I_i`.
-    body: [MaybeUninit<RigidBody>; MAX_JOINTS],
+    body: [RigidBody; MAX_JOINTS],
 }
 
 impl std::fmt::Debug for SpatialChain {
@@ -88,20 +85,18 @@ impl SpatialChain {
     fn fill(&mut self, robot: &Robot, q: &[f64]) {
         let mut written = 0;
         SpatialChain::visit(robot, q, |i, s, body| {
-            self.axis[i].write(s);
-            self.body[i].write(body);
+            self.axis[i] = s;
+            self.body[i] = body;
             written = i + 1;
         });
-        // Counted rather than assumed, so that `n` never covers an unwritten entry.
         self.n = written;
     }
 
     /// Calls `f(i, S_i, I_i)` for every joint `i` of `robot` at `q`, base to tip, in the
     /// Plücker frame of [`SpatialChain`] (reference point: the base origin): each step of
     /// forward kinematics (the paper's eq. 8, [`crate::kinematics::chain_frames`]'s step) gives
-    /// the joint's motion subspace and its link's rigid body, for the recursions that need
-    /// the joint's motion subspace and its link's rigid body. (A forward pass of a recursion
-    /// fused into this loop runs slower than the two loops: too many live values.)
+    /// the joint's motion subspace and its link's rigid body. The recursions run as loops of
+    /// their own: fused into this one, a forward pass would keep too many values live.
     ///
     /// # Panics
     /// If `q.len() != robot.dof()`.
@@ -138,31 +133,28 @@ impl SpatialChain {
         // build the chain elsewhere and copy it out).
         let bodies = &robot.mass_distributions()[1..];
         for i in 0..n {
-            chain.axis[i].write(motion_subspace(
+            chain.axis[i] = motion_subspace(
                 frames.revolute[i],
                 &frames.joint_origin[i],
                 &frames.axis[i],
                 &reference,
-            ));
-            chain.body[i].write(RigidBody::of_mass_distribution(
-                &bodies[i],
-                &frames.link[i],
-                &reference,
-            ));
+            );
+            chain.body[i] =
+                RigidBody::of_mass_distribution(&bodies[i], &frames.link[i], &reference);
         }
         chain.n = n;
         chain
     }
 
-    /// A chain of no joints about the reference point `reference`, its storage unwritten until
+    /// A chain of no joints about the reference point `reference`, its storage zero until
     /// [`SpatialChain::fill`] or [`SpatialChain::from_frames`] writes it.
     #[inline(always)]
     fn empty(reference: Vector3<f64>) -> SpatialChain {
         SpatialChain {
             n: 0,
             reference,
-            axis: [MaybeUninit::uninit(); MAX_JOINTS],
-            body: [MaybeUninit::uninit(); MAX_JOINTS],
+            axis: [Motion::zero(); MAX_JOINTS],
+            body: [RigidBody::zero(); MAX_JOINTS],
         }
     }
 
@@ -174,19 +166,13 @@ impl SpatialChain {
     /// The motion subspaces `S_0 .. S_{n-1}` of the joints.
     #[inline(always)]
     pub fn axes(&self) -> &[Motion] {
-        // SAFETY: only three functions set `n`: `empty` to 0, and `fill` and `from_frames` after
-        // writing entries `0..n` (`fill` counts its writes, which run consecutively from 0). A
-        // panic on the way leaves `n` as it was. `n <= MAX_JOINTS`, since writing entry
-        // `MAX_JOINTS` would have panicked on the array's bounds. `MaybeUninit<T>` has `T`'s
-        // layout, so the first `n` entries are `n` initialised `Motion`s.
-        unsafe { std::slice::from_raw_parts(self.axis.as_ptr().cast::<Motion>(), self.n) }
+        &self.axis[..self.n]
     }
 
     /// The moving links' rigid bodies, whose spatial inertias about `O` are `I_0 .. I_{n-1}`.
     #[inline(always)]
     pub fn bodies(&self) -> &[RigidBody] {
-        // SAFETY: as for `axes`; `body` is written wherever `axis` is.
-        unsafe { std::slice::from_raw_parts(self.body.as_ptr().cast::<RigidBody>(), self.n) }
+        &self.body[..self.n]
     }
 }
 

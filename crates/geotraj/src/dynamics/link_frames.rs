@@ -13,7 +13,6 @@ use crate::linalg::lanes::{F64x2, Lanes, Vec3};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::robot::{JointStep, MassDistribution, Robot};
 use nalgebra::{Matrix3, Rotation3, Vector3};
-use std::mem::MaybeUninit;
 
 /// `tau = M(q) qdd + C(q, qd) qd + g(q)` of `robot` under the gravitational acceleration
 /// `gravity` (world frame), with `qdd = 0` unless `ACCELERATION` (then `qdd` is not read).
@@ -182,9 +181,8 @@ fn newton_euler_in_lanes<L: Lanes, const ACCELERATION: bool>(
     // `(sin q_i, cos q_i)` of the joints about `z`, for the backward pass.
     let mut turn = [(zero, L::splat(1.0)); MAX_JOINTS];
     // The links' net forces, written for every joint by the forward pass below (joint 0 in
-    // the first link's step or in the loop from `first = 0`) and read by the backward pass;
-    // left unwritten rather than zeroed (1.2 kB in pairs).
-    let mut f = [MaybeUninit::<ForceLanes<L>>::uninit(); MAX_JOINTS];
+    // the first link's step or in the loop from `first = 0`) and read by the backward pass.
+    let mut f = [ForceLanes::<L>::zero(); MAX_JOINTS];
     let mut first = 0;
     if n > 0 && steps[0].about_z && steps[0].revolute() {
         // The first link from the base at rest: the loop's step below with `v_0 = 0` and
@@ -204,7 +202,7 @@ fn newton_euler_in_lanes<L: Lanes, const ACCELERATION: bool>(
             angular: Vec3::new(zero, zero, if ACCELERATION { qdd[0] } else { zero }),
             linear,
         };
-        f[0].write(net_force(&bodies[0], &v, &a));
+        f[0] = net_force(&bodies[0], &v, &a);
         first = 1;
     }
     for i in first..n {
@@ -260,13 +258,12 @@ fn newton_euler_in_lanes<L: Lanes, const ACCELERATION: bool>(
                 a = a.with_lane(k, &ak);
             }
         }
-        f[i].write(net_force(&bodies[i], &v, &a));
+        f[i] = net_force(&bodies[i], &v, &a);
     }
     let mut tau = [zero; MAX_JOINTS];
     let mut transmitted = ForceLanes::zero();
     for i in (0..n).rev() {
-        // SAFETY: the forward pass wrote `f[i]` for every `i < n` (see `f`).
-        let fi = unsafe { f[i].assume_init_ref() };
+        let fi = &f[i];
         transmitted = ForceLanes {
             moment: transmitted.moment + fi.moment,
             force: transmitted.force + fi.force,

@@ -1,9 +1,9 @@
 //! One kernel, one or two evaluations at once: the value type of a kernel written once for a
-//! single state (`f64`) and for two states side by side ([`F64x2`]: on x86-64 the two lanes of
-//! a 128-bit SSE2 register, elsewhere two plain `f64` operations). The collocation
-//! evaluates its residual at many nodes with the same robot, so every operation of the
-//! Newton-Euler recursion is the same for two nodes: in lanes, two evaluations cost about one
-//! ([`crate::dynamics`]'s link-frame recursion).
+//! single state (`f64`) and for two states side by side ([`F64x2`], whose operations the
+//! compiler pairs into packed instructions). The collocation evaluates its residual at many
+//! nodes with the same robot, so every operation of the Newton-Euler recursion is the same for
+//! two nodes: in lanes, two evaluations cost about one ([`crate::dynamics`]'s link-frame
+//! recursion).
 //!
 //! [`Vec3`] is a 3-vector of such values, with the few products the recursion needs; constant
 //! model data (axes, centres of mass, inertias, placements) stays `f64` and is broadcast.
@@ -52,91 +52,17 @@ impl Lanes for f64 {
     }
 }
 
-/// Two `f64` lanes, operated on together: one SSE2 instruction per operation on x86-64 (SSE2
-/// is part of its baseline), the two scalar operations elsewhere.
+/// Two `f64` lanes, operated on together: plain two-element arithmetic, which the compiler
+/// turns into one packed instruction per operation (SSE2 on x86-64, NEON on AArch64).
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C, align(16))]
+#[repr(align(16))]
 pub(crate) struct F64x2(pub [f64; 2]);
-
-// SAFETY (this module): the intrinsics need SSE2, which the `cfg` requires at compile time
-// (it is in x86-64's baseline), and `F64x2` has the size and alignment of `__m128d`
-// (16 bytes, `repr(C, align(16))`), so the transmutes reinterpret two `f64` in place.
-#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-mod packed {
-    use super::F64x2;
-    use std::arch::x86_64::{__m128d, _mm_add_pd, _mm_mul_pd, _mm_set1_pd, _mm_sub_pd, _mm_xor_pd};
-
-    #[inline(always)]
-    fn load(a: F64x2) -> __m128d {
-        unsafe { std::mem::transmute::<F64x2, __m128d>(a) }
-    }
-
-    #[inline(always)]
-    fn store(a: __m128d) -> F64x2 {
-        unsafe { std::mem::transmute::<__m128d, F64x2>(a) }
-    }
-
-    #[inline(always)]
-    pub(super) fn add(a: F64x2, b: F64x2) -> F64x2 {
-        store(unsafe { _mm_add_pd(load(a), load(b)) })
-    }
-
-    #[inline(always)]
-    pub(super) fn sub(a: F64x2, b: F64x2) -> F64x2 {
-        store(unsafe { _mm_sub_pd(load(a), load(b)) })
-    }
-
-    #[inline(always)]
-    pub(super) fn mul(a: F64x2, b: F64x2) -> F64x2 {
-        store(unsafe { _mm_mul_pd(load(a), load(b)) })
-    }
-
-    #[inline(always)]
-    pub(super) fn mul_scalar(a: F64x2, b: f64) -> F64x2 {
-        store(unsafe { _mm_mul_pd(load(a), _mm_set1_pd(b)) })
-    }
-
-    #[inline(always)]
-    pub(super) fn neg(a: F64x2) -> F64x2 {
-        store(unsafe { _mm_xor_pd(load(a), _mm_set1_pd(-0.0)) })
-    }
-}
-
-#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-mod packed {
-    use super::F64x2;
-
-    #[inline(always)]
-    pub(super) fn add(a: F64x2, b: F64x2) -> F64x2 {
-        F64x2([a.0[0] + b.0[0], a.0[1] + b.0[1]])
-    }
-
-    #[inline(always)]
-    pub(super) fn sub(a: F64x2, b: F64x2) -> F64x2 {
-        F64x2([a.0[0] - b.0[0], a.0[1] - b.0[1]])
-    }
-
-    #[inline(always)]
-    pub(super) fn mul(a: F64x2, b: F64x2) -> F64x2 {
-        F64x2([a.0[0] * b.0[0], a.0[1] * b.0[1]])
-    }
-
-    #[inline(always)]
-    pub(super) fn mul_scalar(a: F64x2, b: f64) -> F64x2 {
-        F64x2([a.0[0] * b, a.0[1] * b])
-    }
-
-    #[inline(always)]
-    pub(super) fn neg(a: F64x2) -> F64x2 {
-        F64x2([-a.0[0], -a.0[1]])
-    }
-}
 
 impl Add for F64x2 {
     type Output = F64x2;
     #[inline(always)]
     fn add(self, b: F64x2) -> F64x2 {
-        packed::add(self, b)
+        F64x2([self.0[0] + b.0[0], self.0[1] + b.0[1]])
     }
 }
 
@@ -144,7 +70,7 @@ impl Sub for F64x2 {
     type Output = F64x2;
     #[inline(always)]
     fn sub(self, b: F64x2) -> F64x2 {
-        packed::sub(self, b)
+        F64x2([self.0[0] - b.0[0], self.0[1] - b.0[1]])
     }
 }
 
@@ -152,7 +78,7 @@ impl Mul for F64x2 {
     type Output = F64x2;
     #[inline(always)]
     fn mul(self, b: F64x2) -> F64x2 {
-        packed::mul(self, b)
+        F64x2([self.0[0] * b.0[0], self.0[1] * b.0[1]])
     }
 }
 
@@ -160,7 +86,7 @@ impl Mul<f64> for F64x2 {
     type Output = F64x2;
     #[inline(always)]
     fn mul(self, b: f64) -> F64x2 {
-        packed::mul_scalar(self, b)
+        F64x2([self.0[0] * b, self.0[1] * b])
     }
 }
 
@@ -168,7 +94,7 @@ impl Neg for F64x2 {
     type Output = F64x2;
     #[inline(always)]
     fn neg(self) -> F64x2 {
-        packed::neg(self)
+        F64x2([-self.0[0], -self.0[1]])
     }
 }
 
