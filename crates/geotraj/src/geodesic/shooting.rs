@@ -17,7 +17,7 @@ use super::singular_stop::locate_singularity;
 use super::state::PathState;
 use super::system::{GeodesicSystem, Guards};
 use crate::error::Error;
-use crate::linalg::{JointMatrix, JointVector, Lu};
+use crate::linalg::{JointMatrix, JointVector};
 use crate::metric::Metric;
 use crate::robot::Robot;
 
@@ -197,7 +197,7 @@ pub(super) fn shoot_with_newton(
             jacobian = Some(j);
         }
         let jac = jacobian.expect("computed above");
-        let Some(lu) = Lu::new(&jac) else {
+        let Some(step) = jac.solve(&f) else {
             return Err(Error::NoConvergence {
                 iterations,
                 residual: fnorm,
@@ -205,7 +205,7 @@ pub(super) fn shoot_with_newton(
                 detail: "; the shooting Jacobian is singular (conjugate point)".into(),
             });
         };
-        let mut dv = lu.solve(&f).scaled(-1.0);
+        let mut dv = step.scaled(-1.0);
         // Keep a step from leaping far beyond the current speed.
         let cap = 2.0 * v.max_abs().max(1e-3);
         if dv.max_abs() > cap {

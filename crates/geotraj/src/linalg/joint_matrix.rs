@@ -1,6 +1,7 @@
 //! A square joint-space matrix with fixed capacity, stored inline (no heap).
 
 use super::joint_vector::{axpy_lanes, max_or_nan, JointVector, MAX_JOINTS};
+use nalgebra::{DMatrix, DVector};
 
 /// An `n x n` matrix, `n <= MAX_JOINTS`, stored inline, row-major. The storage outside the
 /// `n x n` block is zero: every method keeps it so for finite scale factors (`set` and
@@ -182,6 +183,41 @@ impl JointMatrix {
     pub fn to_rows(&self) -> Vec<Vec<f64>> {
         (0..self.n).map(|i| self.row(i).to_vec()).collect()
     }
+
+    /// The matrix as an `nalgebra` one, for the decompositions `nalgebra` provides.
+    pub fn to_dmatrix(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
+    }
+
+    /// `x` with `self x = b`, by LU factorization with partial pivoting (`nalgebra`'s
+    /// [`nalgebra::linalg::LU`]; Golub and Van Loan, *Matrix Computations*, 4th ed., §3.4);
+    /// `None` when `self` is singular or the matrix or the solution is not finite.
+    ///
+    /// # Panics
+    /// If `b` does not have `self.dim()` values.
+    pub fn solve(&self, b: &JointVector) -> Option<JointVector> {
+        assert_eq!(b.len(), self.n, "JointMatrix::solve: vector length");
+        if !self.is_finite() {
+            return None;
+        }
+        let x = self
+            .to_dmatrix()
+            .lu()
+            .solve(&DVector::from_column_slice(b))?;
+        let x = JointVector::from_fn(self.n, |i| x[i]);
+        x.is_finite().then_some(x)
+    }
+
+    /// `self^{-1}` by LU factorization with partial pivoting ([`JointMatrix::solve`]'s);
+    /// `None` when `self` is singular or the matrix or its inverse is not finite.
+    pub fn try_inverse(&self) -> Option<JointMatrix> {
+        if !self.is_finite() {
+            return None;
+        }
+        let inv = self.to_dmatrix().lu().try_inverse()?;
+        let inv = JointMatrix::from_fn(self.n, |i, j| inv[(i, j)]);
+        inv.is_finite().then_some(inv)
+    }
 }
 
 impl std::fmt::Debug for JointMatrix {
@@ -244,5 +280,41 @@ mod tests {
             y.accumulate(3.0, &expected);
             assert_eq!(y, x.add_scaled(3.0, &expected), "n = {n}");
         }
+    }
+
+    #[test]
+    fn solves_a_system_that_needs_pivoting() {
+        let a = JointMatrix::from_fn(3, |i, j| {
+            [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]][i][j]
+        });
+        let x_true = JointVector::from_slice(&[1.0, -2.0, 0.5]).unwrap();
+        let b = a.mul_vector(&x_true);
+        let x = a.solve(&b).unwrap();
+        assert!(x.sub(&x_true).max_abs() < 1e-14, "{x:?}");
+    }
+
+    #[test]
+    fn the_inverse_times_the_matrix_is_the_identity() {
+        let a = JointMatrix::from_fn(5, |i, j| {
+            ((i * 5 + j * 3) as f64 * 0.7).sin() + (i == j) as u8 as f64
+        });
+        let inv = a.try_inverse().unwrap();
+        for i in 0..5 {
+            for j in 0..5 {
+                let p: f64 = (0..5).map(|k| inv.get(i, k) * a.get(k, j)).sum();
+                assert!(
+                    (p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-14,
+                    "({i}, {j}): {p}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn reports_a_singular_matrix() {
+        let a = JointMatrix::from_fn(2, |i, j| [[1.0, 2.0], [2.0, 4.0]][i][j]);
+        let b = JointVector::from_slice(&[1.0, 1.0]).unwrap();
+        assert!(a.solve(&b).is_none());
+        assert!(a.try_inverse().is_none());
     }
 }

@@ -13,7 +13,6 @@
 use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, complex_sub, Complex};
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
-use super::lu::inverse;
 use super::real_schur::RealSchur;
 
 /// The largest 1-norm condition number of an eigenvector matrix `P` that is accepted: beyond
@@ -211,8 +210,8 @@ impl RealEigen {
                 }
             }
         }
-        // `inverse` refuses a non-finite result, so both norms are finite.
-        let p_inverse = inverse(&p)?;
+        // `try_inverse` refuses a non-finite result, so both norms are finite.
+        let p_inverse = p.try_inverse()?;
         let one_norm = |m: &JointMatrix| {
             (0..n)
                 .map(|j| (0..n).map(|i| m.get(i, j).abs()).sum::<f64>())
@@ -295,45 +294,51 @@ mod tests {
                     b.add_scaled(-1.0, &b.transpose()).add_scaled(1.0, &d)
                 }
             };
-            let schur = RealSchur::new(&a).unwrap();
-            real_blocks += (0..schur.blocks().len())
-                .filter(|&i| {
-                    let (k, size) = schur.blocks()[i];
-                    size == 2
-                        && complex_pair_of_block(
-                            schur.t().get(k, k),
-                            schur.t().get(k, k + 1),
-                            schur.t().get(k + 1, k),
-                            schur.t().get(k + 1, k + 1),
-                        )
-                        .is_none()
-                })
-                .count();
-            let Some(e) = RealEigen::new(&schur) else {
-                panic!("trial {trial}: refused {a:?}");
-            };
-            pairs += e
-                .blocks()
-                .iter()
-                .filter(|b| matches!(b, EigenBlock::Pair { .. }))
-                .count();
-            let p = e.p_transpose().transpose();
-            let p_inv = e.p_inverse_transpose().transpose();
-            let scale = a.max_abs();
-            let ap = product(&a, &p);
-            let pl = product(&p, &lambda_matrix(&e, n));
-            assert!(
-                ap.add_scaled(-1.0, &pl).max_abs() < 1e-12 * scale,
-                "trial {trial}: A P != P Lambda"
-            );
-            let identity = product(&p_inv, &p);
-            assert!(
-                identity
-                    .add_scaled(-1.0, &JointMatrix::identity(n))
-                    .max_abs()
-                    < 1e-10,
-                "trial {trial}: P^-1 P != I"
-            );
+            let split = RealSchur::new(&a).unwrap();
+            // The symmetric matrices again with two real eigenvalues in one 2 x 2 block.
+            let coupled = (trial % 3 == 1 && n >= 2)
+                .then(|| split.with_real_block(trial % (n - 1), 0.3 + 0.1 * (trial % 7) as f64))
+                .flatten();
+            for schur in [Some(split), coupled].into_iter().flatten() {
+                real_blocks += (0..schur.blocks().len())
+                    .filter(|&i| {
+                        let (k, size) = schur.blocks()[i];
+                        size == 2
+                            && complex_pair_of_block(
+                                schur.t().get(k, k),
+                                schur.t().get(k, k + 1),
+                                schur.t().get(k + 1, k),
+                                schur.t().get(k + 1, k + 1),
+                            )
+                            .is_none()
+                    })
+                    .count();
+                let Some(e) = RealEigen::new(&schur) else {
+                    panic!("trial {trial}: refused {a:?}");
+                };
+                pairs += e
+                    .blocks()
+                    .iter()
+                    .filter(|b| matches!(b, EigenBlock::Pair { .. }))
+                    .count();
+                let p = e.p_transpose().transpose();
+                let p_inv = e.p_inverse_transpose().transpose();
+                let scale = a.max_abs();
+                let ap = product(&a, &p);
+                let pl = product(&p, &lambda_matrix(&e, n));
+                assert!(
+                    ap.add_scaled(-1.0, &pl).max_abs() < 1e-12 * scale,
+                    "trial {trial}: A P != P Lambda"
+                );
+                let identity = product(&p_inv, &p);
+                assert!(
+                    identity
+                        .add_scaled(-1.0, &JointMatrix::identity(n))
+                        .max_abs()
+                        < 1e-10,
+                    "trial {trial}: P^-1 P != I"
+                );
+            }
         }
         assert!(pairs > 100, "{pairs} complex pairs");
         assert!(real_blocks > 10, "{real_blocks} real 2 x 2 Schur blocks");

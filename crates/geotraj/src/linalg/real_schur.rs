@@ -2,12 +2,17 @@
 //! matrices `I - lambda T` (`lambda` real or complex) by block back substitution: the
 //! collocation preconditioner's systems `(I - lambda A) z = r`, one per eigenvalue `lambda` of
 //! the grid's drift operator, all from one decomposition of `A` (Golub and Van Loan,
-//! *Matrix Computations*, 4th ed., §7.4 for the form, §7.6.3 for its use in Sylvester
-//! equations).
+//! *Matrix Computations*, 4th ed., §7.4 for the form, computed by nalgebra's [`Schur`], §7.6.3
+//! for its use in Sylvester equations).
 
 use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, Complex};
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
+use nalgebra::Schur;
+
+/// The bound on the QR iterations of the Schur form, per row of the matrix (LAPACK's `hseqr`
+/// allows 30).
+const MAX_ITERATIONS_PER_ROW: usize = 30;
 
 /// `A = Q T Q^T` with `Q` orthogonal and `T` upper quasi-triangular: 1 x 1 and 2 x 2 diagonal
 /// blocks, zero below them.
@@ -36,29 +41,26 @@ impl RealSchur {
     /// sub-diagonal entries).
     pub fn new(a: &JointMatrix) -> Option<RealSchur> {
         let n = a.dim();
-        let mut t = [[0.0; MAX_JOINTS]; MAX_JOINTS];
-        for (i, row) in t.iter_mut().enumerate().take(n) {
-            row[..n].copy_from_slice(a.row(i));
-        }
-        let scale = t[..n]
-            .iter()
-            .flat_map(|r| r[..n].iter())
-            .fold(0.0_f64, |m, x| m.max(x.abs()));
+        let scale = a.max_abs();
         if !scale.is_finite() {
             return None;
         }
-        // `Q^T`, accumulated by rows: `Q <- Q P` is `Q^T <- P Q^T`.
-        let mut qt = [[0.0; MAX_JOINTS]; MAX_JOINTS];
-        for (i, row) in qt.iter_mut().enumerate().take(n) {
-            row[i] = 1.0;
-        }
-        match n {
-            0..=4 => reduce_in_lanes::<4>(&mut t, &mut qt, n)?,
-            5..=8 => reduce_in_lanes::<8>(&mut t, &mut qt, n)?,
-            _ => reduce_in_lanes::<MAX_JOINTS>(&mut t, &mut qt, n)?,
-        }
+        let (q, t) =
+            Schur::try_new(a.to_dmatrix(), f64::EPSILON, MAX_ITERATIONS_PER_ROW * n)?.unpack();
+        RealSchur::from_form(
+            &JointMatrix::from_fn(n, |i, j| q[(i, j)]),
+            &JointMatrix::from_fn(n, |i, j| t[(i, j)]),
+            scale,
+        )
+    }
+
+    /// The form with the orthogonal `q` and the quasi-triangular `t`: its diagonal blocks
+    /// found (a sub-diagonal entry above `1e-14 scale` joins two rows into a block) and `t`
+    /// made zero below them. `None` as for [`RealSchur::new`].
+    fn from_form(q: &JointMatrix, t: &JointMatrix, scale: f64) -> Option<RealSchur> {
+        let n = t.dim();
         let tiny = 1e-14 * scale;
-        let t = |i: usize, j: usize| t[i][j];
+        let t = |i: usize, j: usize| t.get(i, j);
         let mut blocks = [(0, 0); MAX_JOINTS];
         let mut block_count = 0;
         let mut k = 0;
@@ -83,17 +85,51 @@ impl RealSchur {
                 }
             }
         }
-        let q = JointMatrix::from_fn(n, |i, j| qt[j][i]);
         if !q.is_finite() || !tq.is_finite() {
             return None;
         }
         Some(RealSchur {
             n,
-            q,
+            q: *q,
             t: tq,
             blocks,
             block_count,
         })
+    }
+
+    /// The form with the rows and columns `k` and `k + 1` of `T` (two 1 x 1 blocks) turned
+    /// by the plane rotation of angle `angle`, `T <- G^T T G`, `Q <- Q G`: the same
+    /// decomposition with a real 2 x 2 block, which [`RealSchur::new`] does not return (its
+    /// Schur iteration splits such blocks), for the tests of the code that reads one.
+    #[cfg(test)]
+    pub(crate) fn with_real_block(&self, k: usize, angle: f64) -> Option<RealSchur> {
+        let n = self.n;
+        let (s, c) = angle.sin_cos();
+        let turn = |m: &JointMatrix, left: bool, right: bool| {
+            let mut m = *m;
+            if left {
+                // G^T m on rows k, k + 1.
+                for j in 0..n {
+                    let (x, y) = (m.get(k, j), m.get(k + 1, j));
+                    m.set(k, j, c * x - s * y);
+                    m.set(k + 1, j, s * x + c * y);
+                }
+            }
+            if right {
+                // m G on columns k, k + 1.
+                for i in 0..n {
+                    let (x, y) = (m.get(i, k), m.get(i, k + 1));
+                    m.set(i, k, c * x - s * y);
+                    m.set(i, k + 1, s * x + c * y);
+                }
+            }
+            m
+        };
+        RealSchur::from_form(
+            &turn(&self.q, false, true),
+            &turn(&self.t, true, true),
+            self.t.max_abs(),
+        )
     }
 
     /// `Q`, orthogonal.
@@ -196,196 +232,6 @@ impl RealSchur {
             }
         }
     }
-}
-
-type Square = [[f64; MAX_JOINTS]; MAX_JOINTS];
-
-/// The Householder reflector `P = I - beta v v^T` with `P x = (alpha, 0, ..)`, `v[0] = 1`;
-/// `None` when `x` is already of that form.
-#[inline(always)]
-fn reflector<const K: usize>(x: [f64; K]) -> Option<([f64; K], f64)> {
-    let tail: f64 = x[1..].iter().map(|v| v * v).sum();
-    if tail == 0.0 {
-        return None;
-    }
-    let norm = (x[0] * x[0] + tail).sqrt();
-    let alpha = if x[0] > 0.0 { -norm } else { norm };
-    let v0 = x[0] - alpha;
-    let mut v = x;
-    v[0] = 1.0;
-    for vi in &mut v[1..] {
-        *vi /= v0;
-    }
-    let vv = 1.0 + tail / (v0 * v0);
-    Some((v, 2.0 / vv))
-}
-
-/// `m <- P m` on rows `r..r + v.len()`, over the first `W` columns, for the reflector
-/// `P = I - beta v v^T`: `s_j = beta sum_i v_i m_{r+i,j}` for every column at once, in lanes.
-/// Where the callers apply `P` from the left to fewer columns, the others are zero in those
-/// rows (below `T`'s sub-diagonal, or past `n`), so that they are left as they are, to the bit:
-/// their `s_j` is a signed zero and `+0 - (+-0) = +0`.
-#[inline(always)]
-fn reflect_rows<const W: usize>(m: &mut Square, r: usize, v: &[f64], beta: f64) {
-    // As `Iterator::sum` of f64, from -0.
-    let mut s = [-0.0; W];
-    for (vi, row) in v.iter().zip(&m[r..]) {
-        for l in 0..W {
-            s[l] += vi * row[l];
-        }
-    }
-    for x in s.iter_mut() {
-        *x *= beta;
-    }
-    for (vi, row) in v.iter().zip(&mut m[r..]) {
-        for l in 0..W {
-            row[l] -= s[l] * vi;
-        }
-    }
-}
-
-/// `A <- A P` on columns `r..r + v.len()`, rows `rows` (one row at a time).
-#[inline(always)]
-fn reflect_columns(t: &mut Square, r: usize, v: &[f64], beta: f64, rows: std::ops::Range<usize>) {
-    let k = v.len();
-    for row in &mut t[rows] {
-        let s: f64 = (0..k).map(|i| v[i] * row[r + i]).sum::<f64>() * beta;
-        for i in 0..k {
-            row[r + i] -= s * v[i];
-        }
-    }
-}
-
-/// A similarity by the reflector `(v, beta)` on rows and columns `r..r + K`: `T <- P T` (all
-/// columns, in lanes), `T <- T P` on rows `rows`, and `Q^T <- P Q^T`.
-#[inline(always)]
-fn reflect<const W: usize, const K: usize>(
-    t: &mut Square,
-    qt: &mut Square,
-    r: usize,
-    (v, beta): ([f64; K], f64),
-    rows: std::ops::Range<usize>,
-) {
-    reflect_rows::<W>(t, r, &v, beta);
-    reflect_columns(t, r, &v, beta, rows);
-    reflect_rows::<W>(qt, r, &v, beta);
-}
-
-/// [`hessenberg`] then [`francis_qr`], with the left products in lanes of `W >= n`.
-#[inline(always)]
-fn reduce_in_lanes<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) -> Option<()> {
-    hessenberg::<W>(t, qt, n);
-    francis_qr::<W>(t, qt, n)
-}
-
-/// Reduces `t` to upper Hessenberg form by Householder similarities, accumulated into `Q^T`
-/// (`qt`; Golub and Van Loan, Algorithm 7.4.2).
-#[inline(always)]
-fn hessenberg<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) {
-    for k in 0..n.saturating_sub(2) {
-        let len = n - k - 1;
-        let mut x = [0.0; MAX_JOINTS];
-        for (i, xi) in x.iter_mut().enumerate().take(len) {
-            *xi = t[k + 1 + i][k];
-        }
-        let tail: f64 = x[1..len].iter().map(|v| v * v).sum();
-        if tail == 0.0 {
-            // Already reduced (or entries whose squares underflow): made exact zeros, which
-            // the left products in lanes leave as they are.
-            for row in &mut t[k + 2..n] {
-                row[k] = 0.0;
-            }
-            continue;
-        }
-        let norm = (x[0] * x[0] + tail).sqrt();
-        let alpha = if x[0] > 0.0 { -norm } else { norm };
-        let v0 = x[0] - alpha;
-        let mut v = x;
-        v[0] = 1.0;
-        for vi in &mut v[1..len] {
-            *vi /= v0;
-        }
-        let beta = 2.0 / (1.0 + tail / (v0 * v0));
-        let r = k + 1;
-        // Columns before k are zero in rows r.. (below the sub-diagonal).
-        reflect_rows::<W>(t, r, &v[..len], beta);
-        reflect_columns(t, r, &v[..len], beta, 0..n);
-        reflect_rows::<W>(qt, r, &v[..len], beta);
-        for row in &mut t[k + 2..n] {
-            row[k] = 0.0;
-        }
-    }
-}
-
-/// Drives the Hessenberg `t` to real Schur form by Francis double-shift QR steps with
-/// deflation (Golub and Van Loan, Algorithms 7.5.1 and 7.5.2), accumulating into `Q^T` (`qt`). `2 x 2`
-/// blocks are left as they converge (with real or complex eigenvalues). `None` after 60
-/// steps without a deflation.
-#[inline(always)]
-fn francis_qr<const W: usize>(t: &mut Square, qt: &mut Square, n: usize) -> Option<()> {
-    let mut hi = n;
-    let mut steps = 0;
-    while hi > 0 {
-        let h = hi - 1;
-        // The start of the unreduced window ending at h.
-        let mut l = h;
-        while l > 0 {
-            let off = t[l][l - 1].abs();
-            if off <= f64::EPSILON * (t[l - 1][l - 1].abs() + t[l][l].abs()) {
-                t[l][l - 1] = 0.0;
-                break;
-            }
-            l -= 1;
-        }
-        if l + 1 >= hi {
-            hi = l;
-            steps = 0;
-            continue;
-        }
-        if l + 2 == hi {
-            hi = l;
-            steps = 0;
-            continue;
-        }
-        steps += 1;
-        if steps > 60 {
-            return None;
-        }
-        // The double shift: the roots of x^2 - s x + p, the eigenvalues of the trailing
-        // 2 x 2 block, or exceptional ones every tenth step.
-        let (s, p) = if steps % 10 == 0 {
-            let e = t[h][h - 1].abs() + t[h - 1][h - 2].abs();
-            (1.5 * e, e * e)
-        } else {
-            (
-                t[h - 1][h - 1] + t[h][h],
-                t[h - 1][h - 1] * t[h][h] - t[h - 1][h] * t[h][h - 1],
-            )
-        };
-        let mut x = t[l][l] * t[l][l] + t[l][l + 1] * t[l + 1][l] - s * t[l][l] + p;
-        let mut y = t[l + 1][l] * (t[l][l] + t[l + 1][l + 1] - s);
-        let mut z = t[l + 1][l] * t[l + 2][l + 1];
-        for k in l..h - 1 {
-            if let Some(refl) = reflector([x, y, z]) {
-                // Columns before max(k - 1, l) are zero in rows k..k + 3.
-                reflect::<W, 3>(t, qt, k, refl, 0..(k + 4).min(hi));
-            }
-            if k > l {
-                t[k + 1][k - 1] = 0.0;
-                t[k + 2][k - 1] = 0.0;
-            }
-            x = t[k + 1][k];
-            y = t[k + 2][k];
-            if k + 3 <= h {
-                z = t[k + 3][k];
-            }
-        }
-        if let Some(refl) = reflector([x, y]) {
-            reflect::<W, 2>(t, qt, h - 1, refl, 0..hi);
-        }
-        t[h][h - 2] = 0.0;
-    }
-    Some(())
 }
 
 #[cfg(test)]
