@@ -6,6 +6,7 @@ use super::spatial::Motion;
 use super::spatial_inertia::RigidBody;
 use crate::error::Error;
 use crate::kinematics::ChainFrames;
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::MAX_JOINTS;
 use crate::robot::Robot;
 use nalgebra::Vector3;
@@ -72,12 +73,16 @@ impl SpatialChain {
     }
 
     /// `f` of the chain [`SpatialChain::at`] `q`, built in place in this stack frame rather
-    /// than returned (a chain is about 2 kB, and copying it costs as much as a joint's step).
+    /// than returned (a chain is about 2 kB, and copying it costs as much as a joint's step),
+    /// compiled for AVX when the processor has it ([`crate::linalg::instruction_set`]; mark
+    /// `f` `#[inline(always)]` so that it is compiled into that copy too).
     #[inline(always)]
     pub(crate) fn with<R>(robot: &Robot, q: &[f64], f: impl FnOnce(&SpatialChain) -> R) -> R {
-        let mut chain = SpatialChain::empty(robot.base().translation.vector);
-        chain.fill(robot, q);
-        f(&chain)
+        fastest!({
+            let mut chain = SpatialChain::empty(robot.base().translation.vector);
+            chain.fill(robot, q);
+            f(&chain)
+        })
     }
 
     /// Sets every joint of an [`SpatialChain::empty`] chain of `robot` to its value in `q`.

@@ -8,6 +8,7 @@ use super::link_frames::newton_euler_in_link_frames;
 use super::mass_matrix::composite_rigid_body;
 use super::spatial::{Force, Motion};
 use crate::error::Error;
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::{JointMatrix, JointVector, MAX_JOINTS};
 use crate::robot::Robot;
 use nalgebra::Vector3;
@@ -67,7 +68,14 @@ pub fn mass_matrix_and_coriolis(
 ) -> Result<(JointMatrix, JointVector), Error> {
     check_joint_count(robot, "qd", qd)?;
     check_configuration(robot, q)?;
-    let m = SpatialChain::with(robot, q, composite_rigid_body);
+    // As in `mass_matrix`: the closure is marked `#[inline(always)]`.
+    #[allow(clippy::redundant_closure)]
+    let m = SpatialChain::with(
+        robot,
+        q,
+        #[inline(always)]
+        |chain| composite_rigid_body(chain),
+    );
     let c = newton_euler_in_link_frames::<false>(robot, q, qd, &[], Vector3::zeros());
     Ok((m, c))
 }
@@ -111,6 +119,18 @@ pub fn gravity_torques(
 /// # Panics
 /// If `qd` or `qdd` does not have `chain.dof()` values.
 pub fn recursive_newton_euler(
+    chain: &SpatialChain,
+    qd: &[f64],
+    qdd: &[f64],
+    gravity: Vector3<f64>,
+) -> JointVector {
+    fastest!(recursive_newton_euler_kernel(chain, qd, qdd, gravity))
+}
+
+/// [`recursive_newton_euler`], compiled into each copy of
+/// [`crate::linalg::instruction_set`]'s kernels.
+#[inline(always)]
+fn recursive_newton_euler_kernel(
     chain: &SpatialChain,
     qd: &[f64],
     qdd: &[f64],

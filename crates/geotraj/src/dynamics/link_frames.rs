@@ -9,6 +9,7 @@
 
 use super::spatial::{Force, Motion};
 use super::spatial_inertia::net_force_in_lanes;
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::lanes::{F64x2, Lanes, Vec3};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::robot::{JointStep, MassDistribution, Robot};
@@ -48,8 +49,10 @@ pub(crate) fn newton_euler_in_link_frames<const ACCELERATION: bool>(
         q.len() == n && qd.len() == n && (!ACCELERATION || qdd.len() == n),
         "newton_euler_in_link_frames: lengths"
     );
-    let tau = newton_euler_in_lanes::<f64, ACCELERATION>(robot, q, qd, qdd, gravity);
-    JointVector::from_fn(n, |i| tau[i])
+    fastest!({
+        let tau = newton_euler_in_lanes::<f64, ACCELERATION>(robot, q, qd, qdd, gravity);
+        JointVector::from_fn(n, |i| tau[i])
+    })
 }
 
 /// [`newton_euler_in_link_frames`] of two states at once, `q[k], qd[k], qdd[k]` for `k = 0, 1`,
@@ -71,14 +74,21 @@ pub(crate) fn newton_euler_in_link_frames_pair<const ACCELERATION: bool>(
         fits(q) && fits(qd) && (!ACCELERATION || fits(qdd)),
         "newton_euler_in_link_frames_pair: lengths"
     );
-    let (q, qd, qdd) = (
-        interleave(q, n, true),
-        interleave(qd, n, true),
-        interleave(qdd, n, ACCELERATION),
-    );
-    let tau =
-        newton_euler_in_lanes::<F64x2, ACCELERATION>(robot, &q[..n], &qd[..n], &qdd[..n], gravity);
-    [0, 1].map(|k| JointVector::from_fn(n, |i| tau[i].0[k]))
+    fastest!({
+        let (q, qd, qdd) = (
+            interleave(q, n, true),
+            interleave(qd, n, true),
+            interleave(qdd, n, ACCELERATION),
+        );
+        let tau = newton_euler_in_lanes::<F64x2, ACCELERATION>(
+            robot,
+            &q[..n],
+            &qd[..n],
+            &qdd[..n],
+            gravity,
+        );
+        [0, 1].map(|k| JointVector::from_fn(n, |i| tau[i].0[k]))
+    })
 }
 
 /// The first `n` values of two states side by side (zero beyond `n`, and everywhere when not

@@ -39,9 +39,17 @@ pub fn mass_matrix_to(robot: &Robot, q: &[f64], m: &mut JointMatrix) -> Result<(
 }
 
 /// CRBA into `m` (already `robot.dof()` square) for a checked `robot` and `q`.
+// The closure, unlike the function item's call shim, can be marked `#[inline(always)]`, which
+// compiles CRBA into the chain's AVX copy (`crate::linalg::instruction_set`).
+#[allow(clippy::redundant_closure)]
 #[inline(always)]
 fn mass_matrix_to_kernel(robot: &Robot, q: &[f64], m: &mut JointMatrix) {
-    SpatialChain::with(robot, q, |chain| composite_rigid_body_to(chain, m))
+    SpatialChain::with(
+        robot,
+        q,
+        #[inline(always)]
+        |chain| composite_rigid_body_to(chain, m),
+    )
 }
 
 /// The composite-rigid-body algorithm on a chain in one fixed frame: `M(q)` of the chain.

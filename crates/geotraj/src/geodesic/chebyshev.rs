@@ -9,6 +9,7 @@
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
 use crate::linalg::complex::Complex;
+use crate::linalg::instruction_set::{fastest, runs_avx};
 use crate::linalg::real_eigen::{
     complex_pair_of_block, quasi_triangular_eigenvector, MAX_EIGENVECTOR_CONDITION,
 };
@@ -319,6 +320,13 @@ impl ChebyshevGrid {
     /// the second kind with weights `(-1)^j delta_j`, `delta_0 = delta_N = 1/2`
     /// (Berrut and Trefethen, SIAM Review 46, 2004, eq. 5.2; stable for any `s`).
     pub fn interpolate(&self, values: &[JointVector], s: f64) -> JointVector {
+        fastest!(self.interpolate_kernel(values, s))
+    }
+
+    /// [`ChebyshevGrid::interpolate`], compiled into each copy of
+    /// [`crate::linalg::instruction_set`]'s kernels.
+    #[inline(always)]
+    fn interpolate_kernel(&self, values: &[JointVector], s: f64) -> JointVector {
         let n = values[0].len();
         let mut num = JointVector::zeros(n);
         let mut den = 0.0;
@@ -364,6 +372,13 @@ impl ChebyshevGrid {
     /// the interpolant through `values`, over the components. For a resolved function it
     /// bounds the interpolation error (the coefficients decay geometrically).
     pub fn tail(&self, values: &[JointVector]) -> f64 {
+        fastest!(self.tail_kernel(values))
+    }
+
+    /// [`ChebyshevGrid::tail`], compiled into each copy of [`crate::linalg::instruction_set`]'s
+    /// kernels.
+    #[inline(always)]
+    fn tail_kernel(&self, values: &[JointVector]) -> f64 {
         let n = self.degree as f64;
         let mut last = [JointVector::zeros(values[0].len()); 2];
         apply(&self.tail_rows, values, &mut last);
@@ -377,16 +392,21 @@ impl ChebyshevGrid {
 
 /// `out_i = sum_j a_ij values_j` with `a` row-major `out.len() x values.len()`: a small
 /// matrix product, four or two rows at a time (each `values_j` loaded once for them) in lanes
-/// of 4, 8 or 12 as the vectors' length needs: four rows for lanes of 4, where their sums fit
-/// in the baseline's registers, two otherwise. Each sum runs over `j` in order, so the blocking
-/// does not change the bits.
+/// of 4, 8 or 12 as the vectors' length needs. Four rows where their sums fit in the
+/// registers: lanes of 4, and lanes of 8 with AVX (eight 256-bit registers; with SSE2 they
+/// would be sixteen of 128 bits, all there are, and spill: measured, 47k instructions more per
+/// Panda kinetic solve). Each sum runs over `j` in order, so the blocking does not change the
+/// bits.
 pub(crate) fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
     let len = values.first().map_or(0, |v| v.len());
-    match len {
+    if len > 4 && len <= 8 && runs_avx() {
+        return fastest!(apply_lanes::<8, true>(a, values, out));
+    }
+    fastest!(match len {
         0..=4 => apply_lanes::<4, true>(a, values, out),
         5..=8 => apply_lanes::<8, false>(a, values, out),
         _ => apply_lanes::<{ crate::linalg::MAX_JOINTS }, false>(a, values, out),
-    }
+    })
 }
 
 #[inline(always)]

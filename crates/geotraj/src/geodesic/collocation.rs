@@ -34,6 +34,7 @@ use super::chebyshev::{ChebyshevGrid, MAX_CACHED_DEGREE};
 use super::frozen_linearization::{velocity_coupling, FrozenCoupling, FrozenSolver};
 use crate::error::Error;
 use crate::linalg::cholesky::{inverse_factored, solve_factored};
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::joint_vector::max_abs_of;
 use crate::linalg::spd_inverse::spd_inverse_in_place;
 use crate::linalg::{JointMatrix, JointVector};
@@ -308,12 +309,15 @@ impl MetricSamples {
         out.clear();
         out.resize(grid.nodes().len(), zero);
         for (i, (&s, g)) in grid.nodes().iter().zip(out.iter_mut()).enumerate() {
-            self.grid.interpolation_weights(s, weights);
-            // Where the grids share a node, one weight is 1 and the others 0.
-            for (w, gj) in weights.iter().zip(&self.g).filter(|(w, _)| **w != 0.0) {
-                g.accumulate(*w, gj);
-            }
-            match spd_inverse_in_place(g) {
+            let inverted = fastest!({
+                self.grid.interpolation_weights(s, weights);
+                // Where the grids share a node, one weight is 1 and the others 0.
+                for (w, gj) in weights.iter().zip(&self.g).filter(|(w, _)| **w != 0.0) {
+                    g.accumulate(*w, gj);
+                }
+                spd_inverse_in_place(g)
+            });
+            match inverted {
                 Ok(reciprocal_condition) if reciprocal_condition >= threshold => {}
                 _ => {
                     let mut exact = metric_tensor(robot, metric, &q[i]);
@@ -335,13 +339,15 @@ fn interpolate_matrices(
 ) -> Vec<JointMatrix> {
     let mut weights = vec![0.0; values.len()];
     let mut out = vec![JointMatrix::zeros(values[0].dim()); to.nodes().len()];
-    for (&s, m) in to.nodes().iter().zip(out.iter_mut()) {
-        from.interpolation_weights(s, &mut weights);
-        // Nested grids share nodes, where one weight is 1 and the others 0.
-        for (w, v) in weights.iter().zip(values).filter(|(w, _)| **w != 0.0) {
-            m.accumulate(*w, v);
+    fastest!({
+        for (&s, m) in to.nodes().iter().zip(out.iter_mut()) {
+            from.interpolation_weights(s, &mut weights);
+            // Nested grids share nodes, where one weight is 1 and the others 0.
+            for (w, v) in weights.iter().zip(values).filter(|(w, _)| **w != 0.0) {
+                m.accumulate(*w, v);
+            }
         }
-    }
+    });
     out
 }
 
@@ -573,7 +579,7 @@ impl<'a> Stage<'a> {
         self.grid.differentiate(&self.q, &mut self.v);
         // The residual needs the acceleration at the interior nodes only.
         self.grid.second_derivative_inside(&self.q, &mut self.a);
-        self.residual_corrections(n);
+        fastest!(self.residual_corrections(n));
         self.evaluations += n - 1;
         match &self.frozen {
             Some(f) => f.solve(&self.da, &mut self.work, &mut self.dq),
@@ -583,7 +589,7 @@ impl<'a> Stage<'a> {
         for (chunk, d) in out.chunks_exact_mut(dof).zip(&self.dq) {
             chunk.copy_from_slice(d);
         }
-        let size = max_abs_of(&self.dq);
+        let size = fastest!(max_abs_of(&self.dq));
         self.moved += size;
         Ok(size)
     }
@@ -642,7 +648,7 @@ impl<'a> Stage<'a> {
         for k in 0..options.max_iterations {
             self.set_flat(&x);
             let size = self.correction(&mut f)?;
-            let speed = max_abs_of(&self.v);
+            let speed = fastest!(max_abs_of(&self.v));
             let fail = |detail: String| Error::CollocationNoConvergence {
                 iterations: done + k + 1,
                 correction: size,

@@ -27,6 +27,7 @@
 
 use super::chebyshev::{apply, DriftOperator};
 use crate::linalg::complex::{complex_mul, complex_recip, Complex};
+use crate::linalg::instruction_set::fastest;
 use crate::linalg::real_schur::ShiftedBlocks;
 use crate::linalg::{EigenBlock, JointMatrix, JointVector, RealEigen, RealSchur};
 use crate::metric::{Metric, ResidualGeometry};
@@ -183,6 +184,12 @@ impl FrozenSolver {
         work: &mut [JointVector],
         out: &mut [JointVector],
     ) {
+        fastest!(self.solve_in(g, work, out));
+    }
+
+    /// [`FrozenSolver::solve`], inlined into [`fastest`]'s copies.
+    #[inline(always)]
+    fn solve_in(&self, g: &[JointVector], work: &mut [JointVector], out: &mut [JointVector]) {
         let op = self.op;
         // W = B^{-1} G E^T V, B = P or Q.
         apply(&op.vt_e, g, work);

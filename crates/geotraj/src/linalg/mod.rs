@@ -3,6 +3,7 @@
 
 pub mod cholesky;
 pub mod complex;
+pub(crate) mod instruction_set;
 pub mod joint_matrix;
 pub mod joint_vector;
 pub(crate) mod lanes;

@@ -6,6 +6,7 @@
 //! for its use in Sylvester equations).
 
 use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, Complex};
+use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
 use nalgebra::Schur;
@@ -40,6 +41,13 @@ impl RealSchur {
     /// result is not finite, or `T` is not quasi-triangular (two adjacent non-zero
     /// sub-diagonal entries).
     pub fn new(a: &JointMatrix) -> Option<RealSchur> {
+        fastest!(RealSchur::new_kernel(a))
+    }
+
+    /// [`RealSchur::new`], compiled into each copy of [`crate::linalg::instruction_set`]'s
+    /// kernels.
+    #[inline(always)]
+    fn new_kernel(a: &JointMatrix) -> Option<RealSchur> {
         let n = a.dim();
         let scale = a.max_abs();
         if !scale.is_finite() {

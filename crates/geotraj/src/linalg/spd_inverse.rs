@@ -9,6 +9,7 @@
 //! width, which vectorize: cheaper than a Cholesky factor and its inverse.
 
 use super::cholesky::NotPositiveDefinite;
+use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 
 /// The inverse of a symmetric positive definite matrix with its conditioning.
@@ -37,6 +38,13 @@ pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
 /// [`spd_inverse`] in place: `m` becomes `m^{-1}` and the result is its
 /// [`SpdInverse::reciprocal_condition`]. On failure `m` holds a partial elimination.
 pub fn spd_inverse_in_place(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
+    fastest!(spd_inverse_in_place_kernel(m))
+}
+
+/// [`spd_inverse_in_place`], compiled into each copy of
+/// [`crate::linalg::instruction_set`]'s kernels.
+#[inline(always)]
+fn spd_inverse_in_place_kernel(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
     match m.dim() {
         0..=4 => gauss_jordan_in_lanes::<4>(m),
         5..=8 => gauss_jordan_in_lanes::<8>(m),
