@@ -5,11 +5,11 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::dynamics::{coriolis_vector, mass_matrix, mass_matrix_to};
 use geotraj::geodesic::{solve_geodesic, BoundaryValueMethod, BoundaryValueOptions};
-use geotraj::linalg::JointMatrix;
 use geotraj::metric::{
     geodesic_acceleration, geodesic_residual, Metric, DEFAULT_SINGULAR_THRESHOLD,
 };
 use geotraj::robot::urdf::robot_from_urdf;
+use geotraj::JointMatrix;
 use std::hint::black_box;
 
 fn panda() -> geotraj::Robot {

@@ -20,3 +20,10 @@ pub mod geodesic {
     };
     pub use crate::geodesic::system::GeodesicSystem;
 }
+
+/// The joint-space factorizations the solvers use in place (allocation-free, fixed capacity).
+pub mod linalg {
+    pub use crate::linalg::cholesky::{Cholesky, NotPositiveDefinite};
+    pub use crate::linalg::real_eigen::{EigenBlock, RealEigen};
+    pub use crate::linalg::real_schur::RealSchur;
+}

@@ -46,7 +46,7 @@ pub mod geodesic;
 pub mod goal;
 pub mod ik;
 pub mod kinematics;
-pub mod linalg;
+pub(crate) mod linalg;
 pub mod metric;
 pub mod paper;
 pub mod planner;

@@ -3,13 +3,13 @@
 //! the gradient of the potential energy, the time derivative against central differences along
 //! a cubic motion, and two textbook closed forms (planar 2R arm, cart with pendulum).
 
+use geotraj::details::linalg::Cholesky;
 use geotraj::dynamics::{
     add_composite_rigid_body, coriolis_vector, gravity_torques, inverse_dynamics,
     inverse_dynamics_derivative, mass_matrix, mass_matrix_and_coriolis, mass_matrix_to,
     require_inertials, SpatialChain,
 };
 use geotraj::kinematics::chain_frames;
-use geotraj::linalg::Cholesky;
 use geotraj::robot::builtin::rs06l;
 use geotraj::robot::{Inertial, Joint, JointKind, JointLimits, Link};
 use geotraj::{Error, JointMatrix, JointVector, Robot, RobotSpec};
@@ -379,7 +379,7 @@ fn mass_matrix_into_a_buffer_and_added_to_a_metric_equal_the_returned_matrix() {
 #[test]
 fn mass_matrix_leaves_zeros_outside_its_block() {
     let mut rng = StdRng::seed_from_u64(9);
-    let size = geotraj::linalg::MAX_JOINTS;
+    let size = geotraj::MAX_JOINTS;
     for n in 1..=size {
         let kinds: Vec<JointKind> = (0..n).map(|i| KINDS[i % KINDS.len()]).collect();
         let robot = random_chain_of(&mut rng, &kinds);
@@ -409,7 +409,7 @@ fn mass_matrix_columns_are_rnea_of_unit_accelerations() {
     let mut rng = StdRng::seed_from_u64(2);
     // Besides the 7-joint chains, every length from 1 to 12: CRBA takes its dot products in 4,
     // 8 or 12 lanes as the joint count needs, and this crosses each boundary.
-    let lengths: Vec<Robot> = (1..=geotraj::linalg::MAX_JOINTS)
+    let lengths: Vec<Robot> = (1..=geotraj::MAX_JOINTS)
         .map(|n| {
             let kinds: Vec<JointKind> = (0..n).map(|i| KINDS[i % KINDS.len()]).collect();
             random_chain_of(&mut rng, &kinds)

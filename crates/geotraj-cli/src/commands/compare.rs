@@ -10,10 +10,10 @@ use geotraj::baselines::{
     cartesian_line, joint_linear, joint_quintic, sampled_path_length, CartesianLineOptions,
 };
 use geotraj::kinematics::forward_kinematics;
-use geotraj::linalg::JointVector;
 use geotraj::metric::Metric;
 use geotraj::planner::{Endpoint, Planner};
 use geotraj::trajectory::{cartesian_deviation, peak_joint_values, SamplingOptions, Trajectory};
+use geotraj::JointVector;
 use geotraj::Robot;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

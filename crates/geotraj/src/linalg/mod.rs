@@ -12,7 +12,7 @@ pub mod real_schur;
 pub(crate) mod sin_cos;
 pub mod spd_inverse;
 
-pub use cholesky::{Cholesky, NotPositiveDefinite};
+pub use cholesky::Cholesky;
 pub use joint_matrix::JointMatrix;
 pub use joint_vector::{JointVector, MAX_JOINTS};
 pub use real_eigen::{EigenBlock, RealEigen};

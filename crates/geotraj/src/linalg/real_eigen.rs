@@ -123,7 +123,7 @@ impl RealEigen {
     /// diagonal block of `T` that is singular at a later eigenvalue (always for a Jordan
     /// block; for a repeated eigenvalue of a diagonalizable matrix, such as zero, whenever
     /// rounding leaves the diagonal entries equal), or `P` has a 1-norm condition above
-    /// [`MAX_EIGENVECTOR_CONDITION`].
+    /// `MAX_EIGENVECTOR_CONDITION` (1e8).
     pub fn new(schur: &RealSchur) -> Option<RealEigen> {
         let t = schur.t();
         let n = t.dim();

@@ -12,7 +12,9 @@ use super::cholesky::NotPositiveDefinite;
 use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 
-/// The inverse of a symmetric positive definite matrix with its conditioning.
+/// The inverse of a symmetric positive definite matrix with its conditioning (the tests' form
+/// of [`spd_inverse_in_place`]).
+#[cfg(test)]
 #[derive(Clone, Copy, Debug)]
 pub struct SpdInverse {
     /// `A^{-1}`, symmetric to rounding (not exactly).
@@ -26,6 +28,7 @@ pub struct SpdInverse {
 /// `A^{-1}` for a symmetric positive definite `a`; fails with the step whose pivot is not
 /// positive and finite, or so small that its reciprocal overflows (then `a` is not positive
 /// definite, or numerically singular).
+#[cfg(test)]
 pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
     let mut inverse = *a;
     let reciprocal_condition = spd_inverse_in_place(&mut inverse)?;
@@ -35,8 +38,10 @@ pub fn spd_inverse(a: &JointMatrix) -> Result<SpdInverse, NotPositiveDefinite> {
     })
 }
 
-/// [`spd_inverse`] in place: `m` becomes `m^{-1}` and the result is its
-/// [`SpdInverse::reciprocal_condition`]. On failure `m` holds a partial elimination.
+/// The inverse in place: `m` becomes `m^{-1}` and the result is
+/// `min_k (p_k / A_kk) / max_k (p_k / A_kk)` over the pivots `p_k` (the pivots are the squares of
+/// the Cholesky factor's diagonal, so this is the reciprocal condition estimate of the
+/// Jacobi-scaled `D A D` that `metric::MetricFactor` makes; 1 for `n = 0`). On failure `m` holds a partial elimination.
 pub fn spd_inverse_in_place(m: &mut JointMatrix) -> Result<f64, NotPositiveDefinite> {
     fastest!(spd_inverse_in_place_kernel(m))
 }
