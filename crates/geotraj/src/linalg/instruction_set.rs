@@ -3,36 +3,22 @@
 //!
 //! The crate is built for the target's baseline (x86-64: SSE2), so that it runs on every
 //! x86-64 processor, including the AVX-less Atom, Celeron and Pentium parts of many controller
-//! PCs (Intel's small cores gained AVX only around 2021). [`fastest!`] runs a kernel in a copy
-//! of itself compiled with AVX enabled as well, when the processor has it (Intel's Core and
-//! Xeon lines since Sandy Bridge, AMD since Bulldozer). The copy uses the three-operand VEX
-//! forms of the same scalar and 128-bit instructions, which drops most register copies, and
-//! 256-bit vectors where the compiler finds independent lanes (the Chebyshev grid's matrix
-//! products). Measured on the Panda (callgrind): `M` 4.47k -> 3.86k instructions, `C qd`
-//! 3.30k -> 2.80k, the kinetic boundary-value solve 0.834M -> 0.676M.
+//! PCs. [`fastest!`] runs a kernel in a copy of itself compiled with AVX enabled as well, when
+//! the processor has it. The copy uses the three-operand VEX forms of the same scalar and
+//! 128-bit instructions, which drops most register copies, and 256-bit vectors where the
+//! compiler finds independent lanes (the Chebyshev grid's matrix products). The wrapped
+//! kernels are the dynamics (`M`, the Newton-Euler passes), the collocation's grid products,
+//! node inverses and frozen solve, and the real Schur form; the Panda's kinetic
+//! boundary-value solve and `M` run more than 15 % slower without them (measured side by
+//! side, `cargo bench -p geotraj --bench dynamics`), which is why this module exists.
 //!
-//! Counted instructions fall more than time does: most of the register copies dropped are
-//! free at register renaming. In two sets of alternating runs (8 and 10 pairs) the solve was
-//! 10% and 7.5% faster on average and `C qd` 8%, while `M` moved less than the noise. The pose
-//! metric's right-hand side is not wrapped: with its frames, Jacobian and Cholesky factor
-//! inlined into an AVX copy, the paper's solve counted 6.5% fewer instructions (4.83M ->
-//! 4.51M) but ran 3-4% slower in alternating runs.
-//!
-//! **The results are the same to the bit.** Neither copy fuses a multiply and an add (Rust
-//! does not contract floating-point expressions, and the crate calls no `mul_add`), and the
-//! compiler does not reorder floating-point sums, so both copies round every operation the
-//! same way. A test runs each wrapped kernel both ways and compares the bits. Under
-//! `qemu-x86_64 -cpu Haswell,-fma`, a Panda `M`, `C qd` and kinetic solve give the same bits
-//! with AVX as with `-avx` (the baseline copy). Across machines the last bits can still differ
-//! through glibc's libm, which runs FMA code for `cos`, `sin` and the like where the processor
-//! has FMA (the Chebyshev nodes are cosines): the same example gives other bits under
-//! `-cpu Haswell` than under `-cpu Haswell,-fma`, whether or not AVX is there.
-//!
-//! A third copy for AVX-512VL, whose 32 vector registers would hold more of the paired
-//! Newton-Euler recursion's values than the 16 of AVX (38% of the pair kernel's instructions
-//! address the stack), ran slower on this Skylake-SP machine in alternating runs (eighth
-//! session, the best of 20 and 30 short runs: `M` 801 and 808 against 680 and 758 ns, `C qd`
-//! 565 and 570 against 496 and 553 ns; the solve 149 against 155 us), so there is none.
+//! **The results are the same to the bit, and keeping them so is an invariant of the crate:
+//! never call `f64::mul_add` in a wrapped kernel, and never reorder a sum.** Rust does not
+//! contract floating-point expressions and the compiler does not reorder floating-point
+//! sums, so both copies round every operation the same way. A test runs each wrapped kernel
+//! both ways and compares the bits. Across machines the last bits can still differ through
+//! the platform's libm (glibc runs FMA code for `cos`, `sin` and the like where the processor
+//! has FMA, and the Chebyshev nodes are cosines).
 //!
 //! The choice is made by `std::arch::is_x86_feature_detected!`, which caches the CPUID
 //! answer: a load and a branch per call. On other targets [`fastest!`] just calls the kernel.

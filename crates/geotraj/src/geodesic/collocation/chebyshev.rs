@@ -394,8 +394,7 @@ impl ChebyshevGrid {
 /// matrix product, four or two rows at a time (each `values_j` loaded once for them) in lanes
 /// of 4, 8 or 12 as the vectors' length needs. Four rows where their sums fit in the
 /// registers: lanes of 4, and lanes of 8 with AVX (eight 256-bit registers; with SSE2 they
-/// would be sixteen of 128 bits, all there are, and spill: measured, 47k instructions more per
-/// Panda kinetic solve). Each sum runs over `j` in order, so the blocking does not change the
+/// would be sixteen of 128 bits, all there are, and spill). Each sum runs over `j` in order, so the blocking does not change the
 /// bits.
 pub(crate) fn apply(a: &[f64], values: &[JointVector], out: &mut [JointVector]) {
     let len = values.first().map_or(0, |v| v.len());
