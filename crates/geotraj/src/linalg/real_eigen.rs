@@ -10,7 +10,7 @@
 //! for the frozen velocity coupling, where with both diagonal every column system of the
 //! Sylvester equation is one complex division.
 
-use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, complex_sub, Complex};
+use super::complex::{complex_inverse_2x2, is_finite, real, Complex};
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
 use super::real_schur::RealSchur;
@@ -45,8 +45,8 @@ pub(crate) fn complex_pair_of_block(
     if !imag.is_finite() || imag <= 1e-8 * mean.abs().max(imag) || b == 0.0 {
         return None;
     }
-    let lambda = (mean, imag);
-    Some((lambda, [(b, 0.0), (lambda.0 - a, lambda.1)]))
+    let lambda = Complex::new(mean, imag);
+    Some((lambda, [real(b), Complex::new(lambda.re - a, lambda.im)]))
 }
 
 /// The eigenvector `x` of the upper quasi-triangular `T` (`m x m`, entries `t(i, j)`, diagonal
@@ -62,28 +62,28 @@ pub(crate) fn quasi_triangular_eigenvector(
     lambda: Complex,
     p: [Complex; 2],
 ) -> Option<Vec<Complex>> {
-    let mut x = vec![(0.0, 0.0); m];
+    let mut x = vec![real(0.0); m];
     let (start, size) = blocks[index];
     let end = start + size;
     x[start..end].copy_from_slice(&p[..size]);
     let entry = |i: usize, j: usize| -> Complex {
         let v = t(i, j);
         if i == j {
-            (v - lambda.0, -lambda.1)
+            Complex::new(v - lambda.re, -lambda.im)
         } else {
-            (v, 0.0)
+            real(v)
         }
     };
     for &(s, size) in blocks[..index].iter().rev() {
         // rhs_i = -sum_{j >= s + size} T_ij x_j over the rows of this block.
-        let mut rhs = [(0.0, 0.0); 2];
+        let mut rhs = [real(0.0); 2];
         for (r, i) in rhs.iter_mut().zip(s..s + size) {
             for (j, &xj) in x.iter().enumerate().take(end).skip(s + size) {
-                *r = complex_sub(*r, complex_mul(entry(i, j), xj));
+                *r -= entry(i, j) * xj;
             }
         }
         if size == 1 {
-            x[s] = complex_mul(rhs[0], complex_recip(entry(s, s)));
+            x[s] = rhs[0] * entry(s, s).inv();
         } else {
             let inv = complex_inverse_2x2([
                 entry(s, s),
@@ -92,14 +92,10 @@ pub(crate) fn quasi_triangular_eigenvector(
                 entry(s + 1, s + 1),
             ]);
             for (k, row) in inv.chunks_exact(2).enumerate() {
-                let (p, q) = (complex_mul(row[0], rhs[0]), complex_mul(row[1], rhs[1]));
-                x[s + k] = (p.0 + q.0, p.1 + q.1);
+                x[s + k] = row[0] * rhs[0] + row[1] * rhs[1];
             }
         }
-        if x[s..s + size]
-            .iter()
-            .any(|z| !(z.0.is_finite() && z.1.is_finite()))
-        {
+        if !x[s..s + size].iter().all(|&z| is_finite(z)) {
             return None;
         }
     }
@@ -133,11 +129,15 @@ impl RealEigen {
         let mut blocks = [EigenBlock::Real { k: 0, lambda: 0.0 }; MAX_JOINTS];
         let mut block_count = 0;
         let mut put = |column: usize, z: &[Complex], real_only: bool| {
-            let norm = z.iter().map(|v| v.0 * v.0 + v.1 * v.1).sum::<f64>().sqrt();
+            let norm = z
+                .iter()
+                .map(|v| v.re * v.re + v.im * v.im)
+                .sum::<f64>()
+                .sqrt();
             for (i, v) in z.iter().enumerate() {
-                x.set(i, column, v.0 / norm);
+                x.set(i, column, v.re / norm);
                 if !real_only {
-                    x.set(i, column + 1, v.1 / norm);
+                    x.set(i, column + 1, v.im / norm);
                 }
             }
         };
@@ -149,8 +149,8 @@ impl RealEigen {
                     n,
                     spans,
                     index,
-                    (lambda, 0.0),
-                    [(1.0, 0.0), (0.0, 0.0)],
+                    real(lambda),
+                    [real(1.0), real(0.0)],
                 )?;
                 put(k, &z, true);
                 blocks[block_count] = EigenBlock::Real { k, lambda };
@@ -188,8 +188,8 @@ impl RealEigen {
                     n,
                     spans,
                     index,
-                    (lambda, 0.0),
-                    [(p.0, 0.0), (p.1, 0.0)],
+                    real(lambda),
+                    [real(p.0), real(p.1)],
                 )?;
                 put(k + offset, &z, true);
                 blocks[block_count] = EigenBlock::Real {
@@ -256,7 +256,10 @@ mod tests {
         for b in e.blocks() {
             match *b {
                 EigenBlock::Real { k, lambda } => m.set(k, k, lambda),
-                EigenBlock::Pair { k, lambda: (a, b) } => {
+                EigenBlock::Pair {
+                    k,
+                    lambda: Complex { re: a, im: b },
+                } => {
                     m.set(k, k, a);
                     m.set(k, k + 1, b);
                     m.set(k + 1, k, -b);

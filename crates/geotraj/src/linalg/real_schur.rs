@@ -5,7 +5,7 @@
 //! *Matrix Computations*, 4th ed., §7.4 for the form, computed by nalgebra's [`Schur`], §7.6.3
 //! for its use in Sylvester equations).
 
-use super::complex::{complex_inverse_2x2, complex_mul, complex_recip, Complex};
+use super::complex::{complex_inverse_2x2, is_finite, real, Complex};
 use super::instruction_set::fastest;
 use super::joint_matrix::JointMatrix;
 use super::joint_vector::MAX_JOINTS;
@@ -158,15 +158,15 @@ impl RealSchur {
     /// The inverted diagonal blocks of `I - lambda T`; `None` when one is singular (or its
     /// inverse not finite): `1 / lambda` is then an eigenvalue of `A`.
     pub fn shifted(&self, lambda: Complex) -> Option<ShiftedBlocks> {
-        let mut inverse = [[(0.0, 0.0); 4]; MAX_JOINTS];
+        let mut inverse = [[real(0.0); 4]; MAX_JOINTS];
         let entry = |i: usize, j: usize| -> Complex {
             let x = self.t.get(i, j);
             let one = if i == j { 1.0 } else { 0.0 };
-            (one - lambda.0 * x, -lambda.1 * x)
+            Complex::new(one - lambda.re * x, -lambda.im * x)
         };
         for (inv, &(s, size)) in inverse.iter_mut().zip(&self.blocks[..self.block_count]) {
             if size == 1 {
-                inv[0] = complex_recip(entry(s, s));
+                inv[0] = entry(s, s).inv();
             } else {
                 *inv = complex_inverse_2x2([
                     entry(s, s),
@@ -175,7 +175,7 @@ impl RealSchur {
                     entry(s + 1, s + 1),
                 ]);
             }
-            if inv.iter().any(|z| !(z.0.is_finite() && z.1.is_finite())) {
+            if !inv.iter().all(|&z| is_finite(z)) {
                 return None;
             }
         }
@@ -187,13 +187,13 @@ impl RealSchur {
     /// `z_b = (I - lambda T_bb)^{-1} (b_b + lambda sum_{j after b} T_bj z_j)`.
     pub fn solve_shifted(&self, shift: &ShiftedBlocks, re: &mut [f64], im: &mut [f64]) {
         let n = self.n;
-        let (lr, li) = shift.lambda;
+        let (lr, li) = (shift.lambda.re, shift.lambda.im);
         for (inv, &(s, size)) in shift.inverse[..self.block_count]
             .iter()
             .zip(&self.blocks[..self.block_count])
             .rev()
         {
-            let mut rhs = [(0.0, 0.0); 2];
+            let mut rhs = [real(0.0); 2];
             for (r, i) in rhs.iter_mut().zip(s..s + size) {
                 let row = &self.t.row(i)[s + size..n];
                 let (mut sr, mut si) = (0.0, 0.0);
@@ -202,16 +202,16 @@ impl RealSchur {
                     si += t * zi;
                 }
                 // b_i + lambda (sr + i si).
-                *r = (re[i] + lr * sr - li * si, im[i] + lr * si + li * sr);
+                *r = Complex::new(re[i] + lr * sr - li * si, im[i] + lr * si + li * sr);
             }
             if size == 1 {
-                (re[s], im[s]) = complex_mul(inv[0], rhs[0]);
+                let z = inv[0] * rhs[0];
+                (re[s], im[s]) = (z.re, z.im);
             } else {
-                let add = |x: Complex, y: Complex| (x.0 + y.0, x.1 + y.1);
-                let z0 = add(complex_mul(inv[0], rhs[0]), complex_mul(inv[1], rhs[1]));
-                let z1 = add(complex_mul(inv[2], rhs[0]), complex_mul(inv[3], rhs[1]));
-                (re[s], im[s]) = z0;
-                (re[s + 1], im[s + 1]) = z1;
+                let z0 = inv[0] * rhs[0] + inv[1] * rhs[1];
+                let z1 = inv[2] * rhs[0] + inv[3] * rhs[1];
+                (re[s], im[s]) = (z0.re, z0.im);
+                (re[s + 1], im[s + 1]) = (z1.re, z1.im);
             }
         }
     }
@@ -220,7 +220,7 @@ impl RealSchur {
     /// [`RealSchur::shifted`] at `(t, 0)`).
     pub fn solve_shifted_real(&self, shift: &ShiftedBlocks, b: &mut [f64]) {
         let n = self.n;
-        let t = shift.lambda.0;
+        let t = shift.lambda.re;
         for (inv, &(s, size)) in shift.inverse[..self.block_count]
             .iter()
             .zip(&self.blocks[..self.block_count])
@@ -233,10 +233,10 @@ impl RealSchur {
                 *r = b[i] + t * sum;
             }
             if size == 1 {
-                b[s] = inv[0].0 * rhs[0];
+                b[s] = inv[0].re * rhs[0];
             } else {
-                b[s] = inv[0].0 * rhs[0] + inv[1].0 * rhs[1];
-                b[s + 1] = inv[2].0 * rhs[0] + inv[3].0 * rhs[1];
+                b[s] = inv[0].re * rhs[0] + inv[1].re * rhs[1];
+                b[s + 1] = inv[2].re * rhs[0] + inv[3].re * rhs[1];
             }
         }
     }
@@ -272,8 +272,8 @@ mod tests {
         for i in 0..n {
             let sr: f64 = (0..n).map(|j| t.get(i, j) * zr[j]).sum();
             let si: f64 = (0..n).map(|j| t.get(i, j) * zi[j]).sum();
-            out.0[i] -= lambda.0 * sr - lambda.1 * si;
-            out.1[i] -= lambda.0 * si + lambda.1 * sr;
+            out.0[i] -= lambda.re * sr - lambda.im * si;
+            out.1[i] -= lambda.re * si + lambda.im * sr;
         }
         out
     }
@@ -284,7 +284,8 @@ mod tests {
             let s = RealSchur::new(&sample(n, 1.3)).unwrap();
             let zr: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).cos()).collect();
             let zi: Vec<f64> = (0..n).map(|i| (i as f64 * 0.4).sin() - 0.3).collect();
-            for lambda in [(0.37, 0.0), (-0.2, 0.45), (0.05, -1.7)] {
+            for lambda in [(0.37, 0.0), (-0.2, 0.45), (0.05, -1.7)].map(|(x, y)| Complex::new(x, y))
+            {
                 let (mut re, mut im) = shifted_product(s.t(), lambda, &zr, &zi);
                 let shift = s.shifted(lambda).unwrap();
                 s.solve_shifted(&shift, &mut re, &mut im);
@@ -294,7 +295,7 @@ mod tests {
                         "n {n}"
                     );
                 }
-                if lambda.1 == 0.0 {
+                if lambda.im == 0.0 {
                     let (mut b, _) = shifted_product(s.t(), lambda, &zr, &vec![0.0; n]);
                     s.solve_shifted_real(&shift, &mut b);
                     for i in 0..n {
@@ -378,8 +379,8 @@ mod tests {
         // A = diag(2, 0.5): I - lambda A is singular at lambda = 1/2.
         let a = JointMatrix::from_fn(2, |i, j| if i == j { [2.0, 0.5][i] } else { 0.0 });
         let s = RealSchur::new(&a).unwrap();
-        assert!(s.shifted((0.5, 0.0)).is_none());
-        assert!(s.shifted((0.3, 0.1)).is_some());
+        assert!(s.shifted(real(0.5)).is_none());
+        assert!(s.shifted(Complex::new(0.3, 0.1)).is_some());
         let bad = JointMatrix::from_fn(2, |_, _| f64::NAN);
         assert!(RealSchur::new(&bad).is_none());
     }

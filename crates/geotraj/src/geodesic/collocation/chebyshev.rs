@@ -8,7 +8,7 @@
 //! (Trefethen, *Spectral Methods in MATLAB*, SIAM 2000, ch. 6; *Approximation Theory and
 //! Approximation Practice*, SIAM 2013, ch. 8).
 
-use crate::linalg::complex::Complex;
+use crate::linalg::complex::{real, Complex};
 use crate::linalg::instruction_set::{fastest, runs_avx};
 use crate::linalg::real_eigen::{
     complex_pair_of_block, quasi_triangular_eigenvector, MAX_EIGENVECTOR_CONDITION,
@@ -108,7 +108,7 @@ impl DriftOperator {
         let mut blocks = Vec::with_capacity(spans.len());
         for (index, &(k, size)) in spans.iter().enumerate() {
             let (lambda, p) = if size == 1 {
-                ((t[(k, k)], 0.0), [(1.0, 0.0), (0.0, 0.0)])
+                (real(t[(k, k)]), [real(1.0), real(0.0)])
             } else {
                 complex_pair_of_block(t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)])?
             };
@@ -116,26 +116,26 @@ impl DriftOperator {
             // The eigenvector of S^T is U x, scaled to unit length.
             let column: Vec<Complex> = (0..m)
                 .map(|i| {
-                    x.iter().enumerate().fold((0.0, 0.0), |acc, (j, xj)| {
-                        (acc.0 + u[(i, j)] * xj.0, acc.1 + u[(i, j)] * xj.1)
+                    x.iter().enumerate().fold(real(0.0), |acc, (j, xj)| {
+                        Complex::new(acc.re + u[(i, j)] * xj.re, acc.im + u[(i, j)] * xj.im)
                     })
                 })
                 .collect();
             let norm = column
                 .iter()
-                .map(|z| z.0 * z.0 + z.1 * z.1)
+                .map(|z| z.re * z.re + z.im * z.im)
                 .sum::<f64>()
                 .sqrt();
             for (i, z) in column.iter().enumerate() {
-                v[(i, k)] = z.0 / norm;
+                v[(i, k)] = z.re / norm;
                 if size == 2 {
-                    v[(i, k + 1)] = z.1 / norm;
+                    v[(i, k + 1)] = z.im / norm;
                 }
             }
             blocks.push(if size == 1 {
                 EigenBlock::Real {
                     k,
-                    lambda: lambda.0,
+                    lambda: lambda.re,
                 }
             } else {
                 EigenBlock::Pair { k, lambda }
@@ -588,7 +588,10 @@ mod tests {
                         expected[k * m + k] = lambda;
                         covered += 1;
                     }
-                    EigenBlock::Pair { k, lambda: (a, b) } => {
+                    EigenBlock::Pair {
+                        k,
+                        lambda: Complex { re: a, im: b },
+                    } => {
                         assert_eq!(k, covered);
                         assert!(b > 0.0, "degree {degree}: pair {k} is real");
                         expected[k * m + k] = a;

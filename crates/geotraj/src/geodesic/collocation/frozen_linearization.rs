@@ -21,7 +21,7 @@
 //! [`super::newton`]) saves a few iterations at the cost of `n` more residuals per node.
 
 use super::chebyshev::{apply, DriftOperator};
-use crate::linalg::complex::{complex_mul, complex_recip, Complex};
+use crate::linalg::complex::{is_finite, real, Complex};
 use crate::linalg::instruction_set::fastest;
 use crate::linalg::real_schur::ShiftedBlocks;
 use crate::linalg::{EigenBlock, JointMatrix, JointVector, RealEigen, RealSchur};
@@ -123,7 +123,7 @@ impl FrozenSolver {
         coupling: &FrozenCoupling,
     ) -> Option<FrozenSolver> {
         let lambda_of = |block: &EigenBlock| match *block {
-            EigenBlock::Real { lambda, .. } => (lambda, 0.0),
+            EigenBlock::Real { lambda, .. } => real(lambda),
             EigenBlock::Pair { lambda, .. } => lambda,
         };
         if let Some(eigen) = &coupling.eigen {
@@ -134,11 +134,11 @@ impl FrozenSolver {
                 for block in blocks {
                     let mu = lambda_of(block);
                     let one_minus = |m: Complex| {
-                        let p = complex_mul(m, lambda);
-                        complex_recip((1.0 - p.0, -p.1))
+                        let p = m * lambda;
+                        Complex::new(1.0 - p.re, -p.im).inv()
                     };
-                    let pair = [one_minus(mu), one_minus((mu.0, -mu.1))];
-                    if pair.iter().any(|z| !(z.0.is_finite() && z.1.is_finite())) {
+                    let pair = [one_minus(mu), one_minus(mu.conj())];
+                    if !pair.iter().all(|&z| is_finite(z)) {
                         return None;
                     }
                     factors.push(pair);
@@ -240,19 +240,21 @@ fn divide_block(
     f: &[Complex; 2],
 ) {
     match (*drift, *coupling) {
-        (EigenBlock::Real { k, .. }, EigenBlock::Real { k: p, .. }) => z[k][p] *= f[0].0,
+        (EigenBlock::Real { k, .. }, EigenBlock::Real { k: p, .. }) => z[k][p] *= f[0].re,
         (EigenBlock::Pair { k, .. }, EigenBlock::Real { k: p, .. }) => {
-            let w = complex_mul(f[0], (z[k][p], z[k + 1][p]));
-            (z[k][p], z[k + 1][p]) = w;
+            let w = f[0] * Complex::new(z[k][p], z[k + 1][p]);
+            (z[k][p], z[k + 1][p]) = (w.re, w.im);
         }
         (EigenBlock::Real { k, .. }, EigenBlock::Pair { k: p, .. }) => {
-            let w = complex_mul(f[1], (z[k][p], z[k][p + 1]));
-            (z[k][p], z[k][p + 1]) = w;
+            let w = f[1] * Complex::new(z[k][p], z[k][p + 1]);
+            (z[k][p], z[k][p + 1]) = (w.re, w.im);
         }
         (EigenBlock::Pair { k, .. }, EigenBlock::Pair { k: p, .. }) => {
             let (z11, z12, z21, z22) = (z[k][p], z[k + 1][p], z[k][p + 1], z[k + 1][p + 1]);
-            let (u, v) = complex_mul(f[0], (0.5 * (z11 + z22), 0.5 * (z12 - z21)));
-            let (s, t) = complex_mul(f[1], (0.5 * (z11 - z22), 0.5 * (z12 + z21)));
+            let Complex { re: u, im: v } =
+                f[0] * Complex::new(0.5 * (z11 + z22), 0.5 * (z12 - z21));
+            let Complex { re: s, im: t } =
+                f[1] * Complex::new(0.5 * (z11 - z22), 0.5 * (z12 + z21));
             z[k][p] = u + s;
             z[k + 1][p + 1] = u - s;
             z[k + 1][p] = v + t;
@@ -355,9 +357,10 @@ mod tests {
     fn dense(block: &EigenBlock) -> JointMatrix {
         match *block {
             EigenBlock::Real { lambda, .. } => JointMatrix::from_fn(1, |_, _| lambda),
-            EigenBlock::Pair { lambda: (a, b), .. } => {
-                JointMatrix::from_fn(2, |i, j| [[a, b], [-b, a]][i][j])
-            }
+            EigenBlock::Pair {
+                lambda: Complex { re: a, im: b },
+                ..
+            } => JointMatrix::from_fn(2, |i, j| [[a, b], [-b, a]][i][j]),
         }
     }
 
@@ -367,14 +370,14 @@ mod tests {
             EigenBlock::Real { k: 0, lambda: 0.37 },
             EigenBlock::Pair {
                 k: 0,
-                lambda: (0.2, 0.7),
+                lambda: Complex::new(0.2, 0.7),
             },
         ];
         let couplings = [
             EigenBlock::Real { k: 0, lambda: -0.6 },
             EigenBlock::Pair {
                 k: 0,
-                lambda: (0.3, 0.9),
+                lambda: Complex::new(0.3, 0.9),
             },
         ];
         for drift in &drifts {
@@ -397,13 +400,13 @@ mod tests {
                     }
                 }
                 let mu = |b: &EigenBlock| match *b {
-                    EigenBlock::Real { lambda, .. } => (lambda, 0.0),
+                    EigenBlock::Real { lambda, .. } => real(lambda),
                     EigenBlock::Pair { lambda, .. } => lambda,
                 };
                 let lambda = mu(drift);
-                let f = [mu(coupling), (mu(coupling).0, -mu(coupling).1)].map(|m| {
-                    let p = complex_mul(m, lambda);
-                    complex_recip((1.0 - p.0, -p.1))
+                let f = [mu(coupling), mu(coupling).conj()].map(|m| {
+                    let p = m * lambda;
+                    Complex::new(1.0 - p.re, -p.im).inv()
                 });
                 divide_block(&mut r, drift, coupling, &f);
                 for (got, want) in r.iter().zip(&z) {
