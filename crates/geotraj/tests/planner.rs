@@ -1,7 +1,9 @@
 //! The front door: `Planner::plan` against the algorithms it assembles (the same solve and
 //! sampling done by hand), its policies (default metric, limits, pose ends) and its errors.
 
-use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Guards};
+mod common;
+
+use geotraj::geodesic::Guards;
 use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::{Metric, MetricTerm};
 use geotraj::paper::{DURATION, TABLE3_GOAL, TABLE3_START};
@@ -22,19 +24,15 @@ fn paper_options() -> PlanOptions {
 
 #[test]
 fn a_joint_move_is_the_solve_and_the_sampling_done_by_hand_to_the_bit() {
-    let robot = rs06l();
+    let common::PaperMove {
+        robot,
+        metric,
+        geodesic,
+    } = common::paper_move();
     let plan = Planner::new(&robot, paper_options())
         .plan(TABLE3_START, TABLE3_GOAL)
         .expect("the paper's move plans");
-    let metric = Metric::pose(DEFAULT_LENGTH_SCALE);
-    let geodesic = solve_geodesic(
-        &robot,
-        &metric,
-        &TABLE3_START,
-        &TABLE3_GOAL,
-        &BoundaryValueOptions::default(),
-    )
-    .expect("solves");
+    assert_eq!(metric, Metric::pose(DEFAULT_LENGTH_SCALE));
     let by_hand = sample_trajectory(
         &robot,
         &metric,
