@@ -6,11 +6,9 @@ use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Geodesic};
 use geotraj::metric::{JointMetric, Metric, MetricTerm};
 use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
 use geotraj::robot::builtin::rs06l;
-use geotraj::robot::dh::{robot_from_dh, DhConvention, DhRow};
 use geotraj::robot::urdf::robot_from_urdf;
-use geotraj::robot::{JointKind, JointLimits};
+use geotraj::robot::JointLimits;
 use geotraj::Robot;
-use nalgebra::IsometryMatrix3;
 
 /// The vendored URDFs (`tests/data/robots/README.md` names their sources and licences).
 pub const ROBOTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/robots/");
@@ -78,37 +76,12 @@ pub fn pose_plus_joint(n: usize, lambda: f64) -> Metric {
     Metric::pose(1e-3).plus(lambda, MetricTerm::Joint(JointMetric::identity(n)))
 }
 
-/// The RS06L geometry (modified DH, as the built-in `rs06l`) with the given limits per joint.
+/// The built-in `rs06l` with the given position limits per joint.
 pub fn rs06l_with_limits(limits: [(f64, f64); 6]) -> Robot {
-    let table: [(f64, f64, f64); 6] = [
-        // (alpha_{i-1} deg, a_{i-1} m, d_i m)
-        (0.0, 0.0, 0.0),
-        (90.0, 0.0, 0.0),
-        (0.0, 0.650, 0.0),
-        (-90.0, 0.0, 0.900),
-        (90.0, 0.0, 0.0),
-        (-90.0, 0.0, 0.0),
-    ];
-    let rows: Vec<DhRow> = table
-        .iter()
-        .zip(limits)
-        .enumerate()
-        .map(|(i, (&(alpha, a, d), (lower, upper)))| DhRow {
-            name: format!("JT{}", i + 1),
-            kind: JointKind::Revolute,
-            alpha: alpha.to_radians(),
-            a,
-            d,
-            theta_offset: 0.0,
-            limits: JointLimits::position(lower, upper),
-        })
-        .collect();
-    robot_from_dh(
-        "rs06l-limits",
-        "test",
-        DhConvention::Modified,
-        &rows,
-        IsometryMatrix3::identity(),
-    )
-    .unwrap()
+    let mut spec = rs06l().spec().clone();
+    spec.name = "rs06l-limits".into();
+    for (joint, (lower, upper)) in spec.joints.iter_mut().zip(limits) {
+        joint.limits = JointLimits::position(lower, upper);
+    }
+    Robot::new(spec).expect("valid limits")
 }
