@@ -49,6 +49,11 @@ fn bench_rhs(c: &mut Criterion) {
             Metric::pose(1e-3).plus(1e-3, MetricTerm::Joint(JointMetric::identity(7))),
         ),
         (
+            "panda pose+kinetic".into(),
+            builtin_robot("panda").unwrap(),
+            Metric::pose(1e-3).plus(0.1, MetricTerm::Kinetic),
+        ),
+        (
             "synthetic-12 pose+joint".into(),
             synthetic_chain(12),
             Metric::pose(1e-3).plus(1e-3, MetricTerm::Joint(JointMetric::identity(12))),

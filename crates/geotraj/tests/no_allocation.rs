@@ -2,7 +2,6 @@
 
 use geotraj::details::geodesic::GeodesicSystem;
 use geotraj::geodesic::{Guards, PathState};
-use geotraj::kinematics::chain_frames;
 use geotraj::metric::{
     geodesic_acceleration, geodesic_derivatives, JointMetric, Metric, MetricTerm,
 };
@@ -92,10 +91,7 @@ fn the_right_hand_side_and_the_sampling_kernel_do_not_allocate() {
             for _ in 0..100 {
                 std::hint::black_box(sys.derivative(0.5, &state).unwrap());
                 std::hint::black_box(geodesic_acceleration(robot, metric, &q, &v, 1e-12).unwrap());
-                let frames = chain_frames(robot, &q);
-                std::hint::black_box(
-                    geodesic_derivatives(robot, metric, &frames, &v, 1e-12).unwrap(),
-                );
+                std::hint::black_box(geodesic_derivatives(robot, metric, &q, &v, 1e-12).unwrap());
             }
         });
         assert_eq!(

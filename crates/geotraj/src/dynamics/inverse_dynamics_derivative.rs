@@ -65,6 +65,23 @@ pub fn recursive_newton_euler_derivative(
     qddd: &[f64],
     gravity: Vector3<f64>,
 ) -> JointVector {
+    newton_euler_and_derivative(chain, qd, qdd, qddd, gravity).1
+}
+
+/// `(tau, taudot)`: the joint forces of eq. 5.11 that the differentiated recursion of
+/// [`recursive_newton_euler_derivative`] carries along, and their time derivative. The first is
+/// the recursive Newton-Euler algorithm in one fixed frame (Table 5.1 with every coordinate
+/// transform the identity), an independent check of the link-frame pass in tests.
+///
+/// # Panics
+/// As [`recursive_newton_euler_derivative`].
+pub(crate) fn newton_euler_and_derivative(
+    chain: &SpatialChain,
+    qd: &[f64],
+    qdd: &[f64],
+    qddd: &[f64],
+    gravity: Vector3<f64>,
+) -> (JointVector, JointVector) {
     let n = chain.dof();
     assert!(
         qd.len() == n && qdd.len() == n && qddd.len() == n,
@@ -97,12 +114,13 @@ pub fn recursive_newton_euler_derivative(
             + a.cross_force(&h)
             + v.cross_force(&hdot);
     }
-    let mut taudot = JointVector::zeros(n);
+    let (mut tau, mut taudot) = (JointVector::zeros(n), JointVector::zeros(n));
     let (mut transmitted, mut transmitted_dot) = (Force::zero(), Force::zero());
     for i in (0..n).rev() {
         transmitted += f[i];
         transmitted_dot += fdot[i];
+        tau[i] = chain.axes()[i].dot(&transmitted);
         taudot[i] = sdot[i].dot(&transmitted) + chain.axes()[i].dot(&transmitted_dot);
     }
-    taudot
+    (tau, taudot)
 }

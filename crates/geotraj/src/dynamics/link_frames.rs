@@ -1,7 +1,7 @@
 //! The recursive Newton-Euler algorithm in link coordinates (Featherstone 2008, Table 5.1 as
 //! written): every link's quantities in its own frame, carried across the joints by the
-//! coordinate transforms `^iX_{lambda(i)}`. For inverse dynamics alone this costs fewer
-//! operations than the fixed-frame form of [`super::recursive_newton_euler`]: the links' mass
+//! coordinate transforms `^iX_{lambda(i)}`. For inverse dynamics this costs fewer operations
+//! than the fixed-frame form (Table 5.1 with every transform the identity): the links' mass
 //! properties stay constant (no rotation of inertias into world axes), no world poses are
 //! needed, and a joint about `z` has the motion subspace `S = [e_z; 0]`. With `qdd` and no
 //! gravity it is also the kinetic metric's geodesic residual `M qdd + C qd`
@@ -398,7 +398,7 @@ fn to_parent(r: &Matrix3<f64>, p: &Vector3<f64>, f: &Force) -> Force {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::dynamics::{recursive_newton_euler, SpatialChain};
+    use crate::dynamics::{newton_euler_and_derivative, SpatialChain};
     use crate::robot::{Inertial, Joint, JointKind, JointLimits, Link, RobotSpec};
     use nalgebra::{IsometryMatrix3, Rotation3, Translation3, Unit};
 
@@ -483,15 +483,16 @@ pub(crate) mod tests {
             let chain = SpatialChain::new(&robot, &q).unwrap();
             let zero = vec![0.0; n];
             for (accelerated, g) in [(true, gravity), (false, gravity), (false, Vector3::zeros())] {
-                let (got, expected) = if accelerated {
+                // The fixed-frame recursion: the value that its time derivative carries along.
+                let (got, (expected, _)) = if accelerated {
                     (
                         newton_euler_in_link_frames::<true>(&robot, &q, &qd, &qdd, g),
-                        recursive_newton_euler(&chain, &qd, &qdd, g),
+                        newton_euler_and_derivative(&chain, &qd, &qdd, &zero, g),
                     )
                 } else {
                     (
                         newton_euler_in_link_frames::<false>(&robot, &q, &qd, &[], g),
-                        recursive_newton_euler(&chain, &qd, &zero, g),
+                        newton_euler_and_derivative(&chain, &qd, &zero, &zero, g),
                     )
                 };
                 let scale = expected.max_abs();

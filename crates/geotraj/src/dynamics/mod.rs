@@ -8,10 +8,12 @@
 //! Formulation: 6-D spatial vectors ([`Motion`], [`Force`]) and inertias ([`SpatialInertia`])
 //! in one fixed frame, world axes with the reference point at the base origin
 //! ([`SpatialChain`]). The world link poses come from [`crate::kinematics::chain_frames`], so no
-//! coordinate transform is applied inside the recursions and composite inertias are plain
-//! sums. Inverse dynamics on its own (`tau`, `C qd`, `g`) runs the Newton-Euler recursion in
-//! link coordinates instead, which needs no world poses. Units SI: kg, m, s; joint forces in
-//! N m (revolute) and N (prismatic).
+//! coordinate transform is applied inside CRBA and the differentiated Newton-Euler recursion
+//! ([`recursive_newton_euler_derivative`]), and composite inertias are plain sums. Inverse
+//! dynamics itself (`tau`, `C qd`, `g`, and the kinetic metric's `b` and residual) is one
+//! Newton-Euler recursion, in link coordinates, which needs no world poses (Pinocchio keeps its
+//! `rnea` and its derivatives apart in the same way). Units SI: kg, m, s; joint forces in N m
+//! (revolute) and N (prismatic).
 //!
 //! Every algorithm is a plain function of `(robot, q, ...)` that allocates nothing (fixed
 //! arrays of [`crate::MAX_JOINTS`]); the functions on a [`SpatialChain`] let several of them
@@ -29,8 +31,9 @@ mod spatial_inertia;
 pub use chain::{require_inertials, SpatialChain};
 pub use inverse_dynamics::{
     coriolis_vector, gravity_torques, inverse_dynamics, mass_matrix_and_coriolis,
-    recursive_newton_euler,
 };
+#[cfg(test)]
+pub(crate) use inverse_dynamics_derivative::newton_euler_and_derivative;
 pub use inverse_dynamics_derivative::{
     inverse_dynamics_derivative, recursive_newton_euler_derivative,
 };

@@ -17,7 +17,7 @@ pub use residual::{geodesic_residual, ResidualGeometry};
 pub use spec::{parse_metric, MetricSpecError};
 
 use crate::dynamics::{
-    add_composite_rigid_body, recursive_newton_euler, recursive_newton_euler_derivative,
+    add_composite_rigid_body, newton_euler_in_link_frames, recursive_newton_euler_derivative,
     require_inertials, SpatialChain,
 };
 use crate::error::Error;
@@ -268,70 +268,66 @@ fn metric_at(robot: &Robot, metric: &Metric, frames: &ChainFrames) -> MetricAt {
 }
 
 /// `b(q, qd)` from the shared kinematics: `J^T W Jdot qd` for the pose terms (`c = Jdot qd`,
-/// given when the metric has pose terms) plus `w C(q, qd) qd` (RNEA with `qdd = 0` and no
-/// gravity) for the kinetic term.
+/// given when the metric has pose terms) plus the kinetic term's [`kinetic_bias`].
 fn geodesic_bias(
+    robot: &Robot,
     metric: &Metric,
     jac: &Jacobian,
     c: Option<&SpatialVector>,
-    chain: Option<&SpatialChain>,
+    q: &[f64],
     qd: &[f64],
 ) -> JointVector {
-    let zero = JointVector::zeros(jac.dof());
-    let mut b = match (metric.pose_weights(), c) {
+    let b = match (metric.pose_weights(), c) {
         (Some(w), Some(c)) => weighted_jt(w, jac, &c.linear, &c.angular),
-        _ => zero,
+        _ => JointVector::zeros(jac.dof()),
     };
-    if let (Some(w), Some(chain)) = (metric.kinetic_weight(), chain) {
-        b = b.add_scaled(
-            w,
-            &recursive_newton_euler(chain, qd, &zero, Vector3::zeros()),
-        );
+    match kinetic_bias(robot, metric, q, qd) {
+        Some(kinetic) => b.add_scaled(1.0, &kinetic),
+        None => b,
     }
-    b
 }
 
-/// `G(q)` of a metric without pose terms (its joint terms plus `w M(q)`) and, when it has a
-/// kinetic term of weight `w`, `kinetic(w, chain)` on the same chain: no frames or Jacobian are
-/// kept, the links' bodies are built in place for CRBA (and whatever `kinetic` runs on them).
-fn without_pose<R>(
-    robot: &Robot,
-    metric: &Metric,
-    q: &[f64],
-    kinetic: impl FnOnce(f64, &SpatialChain) -> R,
-) -> (JointMatrix, Option<R>) {
+/// `w C(q, qd) qd` when the metric has a kinetic term of weight `w`: Newton-Euler in link
+/// coordinates with `qdd = 0` and no gravity ([`crate::dynamics::coriolis_vector`]).
+#[inline(always)]
+fn kinetic_bias(robot: &Robot, metric: &Metric, q: &[f64], qd: &[f64]) -> Option<JointVector> {
+    metric.kinetic_weight().map(|w| {
+        let c = newton_euler_in_link_frames::<false>(robot, q, qd, &[], Vector3::zeros());
+        if w == 1.0 {
+            c
+        } else {
+            c.scaled(w)
+        }
+    })
+}
+
+/// `G(q)` of a metric without pose terms: its joint terms plus `w M(q)` by CRBA, with the links'
+/// bodies built in place (no frames or Jacobian are kept).
+fn metric_without_pose(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
     let mut g = JointMatrix::zeros(robot.dof());
     metric.add_joint_terms(&mut g);
-    let extra = metric.kinetic_weight().map(|w| {
+    if let Some(w) = metric.kinetic_weight() {
         SpatialChain::with(
             robot,
             q,
             #[inline(always)]
-            |chain| {
-                add_composite_rigid_body(chain, w, &mut g);
-                kinetic(w, chain)
-            },
-        )
-    });
-    (g, extra)
+            |chain| add_composite_rigid_body(chain, w, &mut g),
+        );
+    }
+    g
 }
 
-/// `G(q)` and `b(q, qd)` of a metric without pose terms ([`without_pose`]): `b` is
-/// `w C(q, qd) qd` from Newton-Euler on the same chain (the joint terms have no `b`).
+/// `G(q)` and `b(q, qd)` of a metric without pose terms ([`metric_without_pose`]): `b` is the
+/// kinetic term's [`kinetic_bias`] (the joint terms have no `b`).
 fn terms_without_pose(
     robot: &Robot,
     metric: &Metric,
     q: &[f64],
     qd: &[f64],
 ) -> (JointMatrix, JointVector) {
-    let zero = JointVector::zeros(robot.dof());
-    let (g, b) = without_pose(robot, metric, q, |w, chain| {
-        zero.add_scaled(
-            w,
-            &recursive_newton_euler(chain, qd, &zero, Vector3::zeros()),
-        )
-    });
-    (g, b.unwrap_or(zero))
+    let g = metric_without_pose(robot, metric, q);
+    let b = kinetic_bias(robot, metric, q, qd);
+    (g, b.unwrap_or_else(|| JointVector::zeros(robot.dof())))
 }
 
 /// `Jdot qd` when the metric has pose terms.
@@ -347,7 +343,7 @@ pub fn metric_tensor(robot: &Robot, metric: &Metric, q: &[f64]) -> JointMatrix {
     if metric.pose_weights().is_some() {
         return ResidualGeometry::new(robot, metric, q).metric_tensor();
     }
-    without_pose(robot, metric, q, |_, _| ()).0
+    metric_without_pose(robot, metric, q)
 }
 
 /// `G(q)` and `b(q, qd)`; for the pose term `b = J^T W Jdot qd` (docs/design.md section 3), for the
@@ -363,7 +359,7 @@ pub fn geodesic_terms(robot: &Robot, metric: &Metric, q: &[f64], qd: &[f64]) -> 
     let frames = chain_frames(robot, q);
     let m = metric_at(robot, metric, &frames);
     let c = pose_bias(metric, &frames, qd);
-    let b = geodesic_bias(metric, &m.jac, c.as_ref(), m.chain.as_ref(), qd);
+    let b = geodesic_bias(robot, metric, &m.jac, c.as_ref(), q, qd);
     GeodesicTerms { g: m.g, b }
 }
 
@@ -460,13 +456,7 @@ pub fn geodesic_acceleration(
     let factor = MetricFactor::new(&mut m.g, threshold)?;
     let c = pose_bias(metric, &frames, qd);
     Ok(factor
-        .solve(&geodesic_bias(
-            metric,
-            &m.jac,
-            c.as_ref(),
-            m.chain.as_ref(),
-            qd,
-        ))
+        .solve(&geodesic_bias(robot, metric, &m.jac, c.as_ref(), q, qd))
         .scaled(-1.0))
 }
 
@@ -490,13 +480,17 @@ pub struct GeodesicDerivatives {
 /// `r = Jdot^T W A + J^T W A'` with `A'` the tool jerk at `qddd = 0`. Kinetic term:
 /// `G qdd + b = M qdd + C qd` is inverse dynamics without gravity, and `r` its time derivative
 /// at `qddd = 0` (RNEA carried one derivative further). Joint term: `r = 0`.
+///
+/// # Panics
+/// If `q` or `qd` do not have `robot.dof()` entries.
 pub fn geodesic_derivatives(
     robot: &Robot,
     metric: &Metric,
-    frames: &ChainFrames,
+    q: &[f64],
     qd: &[f64],
     threshold: f64,
 ) -> Result<GeodesicDerivatives, MetricSingularity> {
+    let frames = &chain_frames(robot, q);
     let n = frames.dof();
     let zero = JointVector::zeros(n);
     let mut m = metric_at(robot, metric, frames);
@@ -505,7 +499,7 @@ pub fn geodesic_derivatives(
     let vt = metric.pose_weights().map(|_| velocity_terms(frames, qd));
     let c = vt.as_ref().map(|v| v.bias_acceleration);
     let qdd = factor
-        .solve(&geodesic_bias(metric, jac, c.as_ref(), chain, qd))
+        .solve(&geodesic_bias(robot, metric, jac, c.as_ref(), q, qd))
         .scaled(-1.0);
     let mut tool = tool_motion(frames, qd, &qdd, &zero);
     let mut r = zero;
@@ -550,5 +544,5 @@ pub fn geodesic_jerk(
     qd: &[f64],
     threshold: f64,
 ) -> Result<JointVector, MetricSingularity> {
-    Ok(geodesic_derivatives(robot, metric, &chain_frames(robot, q), qd, threshold)?.jerk)
+    Ok(geodesic_derivatives(robot, metric, q, qd, threshold)?.jerk)
 }

@@ -6,7 +6,7 @@
 use super::{weighted_jt, Metric, MetricTerm, PoseWeights};
 use crate::dynamics::{
     add_composite_rigid_body, newton_euler_in_link_frames, newton_euler_in_link_frames_pair,
-    recursive_newton_euler, SpatialChain,
+    SpatialChain,
 };
 use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames, Jacobian};
 use crate::linalg::{JointMatrix, JointVector};
@@ -14,9 +14,12 @@ use crate::robot::Robot;
 use nalgebra::Vector3;
 
 /// The parts of a metric at one configuration `q` that the residual needs: the frames and the
-/// Jacobian for pose terms, the links' rigid bodies for a kinetic term.
+/// Jacobian for pose terms, the links' rigid bodies for a kinetic term (for `M` by CRBA; its
+/// `M qdd + C qd` is the Newton-Euler pass in link coordinates at `q`).
 pub struct ResidualGeometry<'a> {
+    robot: &'a Robot,
     metric: &'a Metric,
+    q: JointVector,
     dof: usize,
     pose: Option<PoseGeometry>,
     kinetic: Option<(f64, SpatialChain)>,
@@ -35,7 +38,9 @@ impl<'a> ResidualGeometry<'a> {
     ///
     /// # Panics
     /// If `q.len() != robot.dof()`.
-    pub fn new(robot: &Robot, metric: &'a Metric, q: &[f64]) -> ResidualGeometry<'a> {
+    pub fn new(robot: &'a Robot, metric: &'a Metric, q: &[f64]) -> ResidualGeometry<'a> {
+        assert_eq!(q.len(), robot.dof(), "ResidualGeometry::new: q");
+        let at = JointVector::from_fn(q.len(), |i| q[i]);
         match metric.pose_weights() {
             Some(weights) => {
                 let frames = chain_frames(robot, q);
@@ -44,7 +49,9 @@ impl<'a> ResidualGeometry<'a> {
                     .map(|w| (w, SpatialChain::from_frames(robot, &frames)));
                 let jacobian = jacobian(&frames);
                 ResidualGeometry {
+                    robot,
                     metric,
+                    q: at,
                     dof: robot.dof(),
                     pose: Some(PoseGeometry {
                         weights,
@@ -55,7 +62,9 @@ impl<'a> ResidualGeometry<'a> {
                 }
             }
             None => ResidualGeometry {
+                robot,
                 metric,
+                q: at,
                 dof: robot.dof(),
                 pose: None,
                 kinetic: metric
@@ -73,14 +82,13 @@ impl<'a> ResidualGeometry<'a> {
     /// # Panics
     /// If `qd` or `qdd` do not have `q`'s length.
     pub fn residual(&self, qd: &[f64], qdd: &[f64]) -> JointVector {
-        residual_of_parts(
-            self.metric,
-            self.dof,
-            self.pose.as_ref(),
-            self.kinetic.as_ref().map(|(w, chain)| (*w, chain)),
-            qd,
-            qdd,
-        )
+        let mut r = residual_of_parts(self.metric, self.dof, self.pose.as_ref(), qd, qdd);
+        if let Some((w, _)) = &self.kinetic {
+            let kinetic =
+                newton_euler_in_link_frames::<true>(self.robot, &self.q, qd, qdd, Vector3::zeros());
+            r.accumulate(*w, &kinetic);
+        }
+        r
     }
 
     /// `G(q)` (eq. 11) from the same geometry.
@@ -182,13 +190,13 @@ fn add_joint_terms(metric: &Metric, qdd: &[f64], r: &mut JointVector) {
     }
 }
 
-/// `G qdd + b` from the parts of [`ResidualGeometry`] (see [`ResidualGeometry::residual`]).
+/// `G qdd + b` of the pose and joint terms from the parts of [`ResidualGeometry`] (see
+/// [`ResidualGeometry::residual`]).
 #[inline(always)]
 fn residual_of_parts(
     metric: &Metric,
     n: usize,
     pose: Option<&PoseGeometry>,
-    kinetic: Option<(f64, &SpatialChain)>,
     qd: &[f64],
     qdd: &[f64],
 ) -> JointVector {
@@ -201,22 +209,19 @@ fn residual_of_parts(
         r = weighted_jt(p.weights, &p.jacobian, &acc.linear, &acc.angular);
     }
     add_joint_terms(metric, qdd, &mut r);
-    if let Some((w, chain)) = kinetic {
-        r.accumulate(w, &recursive_newton_euler(chain, qd, qdd, Vector3::zeros()));
-    }
     r
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::composite_rigid_body;
+    use crate::dynamics::{composite_rigid_body, newton_euler_and_derivative};
     use crate::metric::JointMetric;
 
     use crate::robot::urdf::shared_panda as panda;
 
-    /// Without pose terms the kinetic term runs in link coordinates; it must equal
-    /// `w (M qdd + C qd) + K qdd` from the fixed-frame CRBA and Newton-Euler, and the
+    /// The kinetic term runs in link coordinates; it must equal `w (M qdd + C qd) + K qdd` from
+    /// the fixed-frame CRBA and the fixed-frame (differentiated) Newton-Euler pass, and the
     /// residual of a [`ResidualGeometry`] at the same configuration.
     #[test]
     fn the_kinetic_residual_is_m_qdd_plus_c_qd() {
@@ -234,7 +239,8 @@ mod tests {
             let w = metric.kinetic_weight().unwrap();
             let chain = SpatialChain::new(&robot, &q).unwrap();
             let m = composite_rigid_body(&chain);
-            let c = recursive_newton_euler(&chain, &qd, &[0.0; 7], Vector3::zeros());
+            let (c, _) =
+                newton_euler_and_derivative(&chain, &qd, &[0.0; 7], &[0.0; 7], Vector3::zeros());
             let qdd_v = JointVector::from_slice(&qdd).unwrap();
             let mut expected = m.mul_vector(&qdd_v).add_scaled(1.0, &c).scaled(w);
             for t in &metric.terms {

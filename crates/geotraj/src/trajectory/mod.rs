@@ -137,8 +137,7 @@ fn exact_point(
     s: f64,
 ) -> Result<PathPoint, Error> {
     let y = geodesic.path.eval(s);
-    let frames = chain_frames(robot, &y.q);
-    let d = geodesic_derivatives(robot, metric, &frames, &y.v, guards.singular_threshold).map_err(
+    let d = geodesic_derivatives(robot, metric, &y.q, &y.v, guards.singular_threshold).map_err(
         |e| Error::SingularMetric {
             s,
             q: y.q.to_vec(),
