@@ -203,7 +203,9 @@ enum Command {
         /// Time law: uniform (the geodesic's constant speed), quintic or septic (rest to rest).
         #[arg(long, default_value = "uniform")]
         time_law: String,
-        /// Output file: CSV, or JSON (ROS JointTrajectory fields) when it ends in .json.
+        /// Output file, by its extension (any case): .csv, or .json (ROS JointTrajectory
+        /// fields); another extension is an error. Written atomically: a temporary file beside
+        /// it, renamed over it when complete, so a failure or Ctrl-C keeps the previous file.
         /// Without it the CSV goes to stdout and the summary to stderr.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -414,6 +416,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
             out,
             allow_limit_violations,
         } => {
+            if let Some(path) = &out {
+                output::atomic::TrajectoryFormat::of("--out", path)?;
+            }
             let robot = robot.load()?;
             let format = pose_format.format();
             let from = endpoint(
@@ -478,7 +483,12 @@ fn run(cli: Cli) -> Result<(), CliError> {
 }
 
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    let cli = Cli::parse();
+    if let Err(e) = output::atomic::install_signal_cleanup() {
+        eprintln!("error: cannot install the SIGINT/SIGTERM handler: {e}");
+        return ExitCode::FAILURE;
+    }
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");

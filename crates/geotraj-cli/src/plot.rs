@@ -338,7 +338,7 @@ pub fn write_figure(figure: &Figure, stem: &Path) -> Result<(PathBuf, PathBuf), 
         })?;
     }
     for (path, bytes) in [(&svg_path, svg.as_bytes()), (&png_path, png.as_slice())] {
-        std::fs::write(path, bytes).map_err(|source| PlotError::Io {
+        crate::output::atomic::replace_file(path, bytes).map_err(|source| PlotError::Io {
             path: path.clone(),
             source,
         })?;

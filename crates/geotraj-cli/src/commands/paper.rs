@@ -1,8 +1,8 @@
 //! `geotraj paper`: the paper's RS06L example, reproduced and checked.
 
-use crate::commands::plan::write_file;
 use crate::error::CliError;
 use crate::figures::write_paper_figures;
+use crate::output::atomic::write_atomically;
 use crate::output::trajectory_csv;
 use crate::planning::{describe_integrator, planning_error};
 use crate::summary::{plan_summary, PlanFacts};
@@ -86,7 +86,7 @@ pub fn run(out_dir: &Path) -> Result<String, CliError> {
         time_law: "uniform".into(),
     }));
     let csv = out_dir.join("trajectory.csv");
-    write_file(&csv, &trajectory_csv(&plan.trajectory))?;
+    write_atomically(&csv, trajectory_csv(&plan.trajectory).as_bytes())?;
     let _ = writeln!(report, "\nwrote {}", csv.display());
     for path in write_paper_figures(&plan.trajectory, out_dir)? {
         let _ = writeln!(report, "wrote {}", path.display());

@@ -2,6 +2,7 @@
 
 use crate::branch_table::branch_report;
 use crate::error::CliError;
+use crate::output::atomic::{write_atomically, TrajectoryFormat};
 use crate::output::{trajectory_csv, trajectory_json};
 use crate::planning::{describe_integrator, planning_error};
 use crate::summary::{plan_summary, PlanFacts};
@@ -19,7 +20,7 @@ pub struct PlanOutput {
     pub warnings: Vec<String>,
 }
 
-/// Plans from `from` to `to`, writes `out` (CSV, or JSON when it ends in `.json`) or returns
+/// Plans from `from` to `to`, writes `out` atomically (CSV or JSON by its extension) or returns
 /// the CSV for stdout, and summarises; with `all_branches` the summary has the table of every
 /// branch of a pose end.
 pub fn run(
@@ -69,12 +70,11 @@ pub fn run(
     let stdout = match out {
         None => Some(trajectory_csv(&plan.trajectory)),
         Some(path) => {
-            let text = if path.extension().is_some_and(|e| e == "json") {
-                trajectory_json(&plan.trajectory)
-            } else {
-                trajectory_csv(&plan.trajectory)
+            let text = match TrajectoryFormat::of("--out", path)? {
+                TrajectoryFormat::Json => trajectory_json(&plan.trajectory),
+                TrajectoryFormat::Csv => trajectory_csv(&plan.trajectory),
             };
-            write_file(path, &text)?;
+            write_atomically(path, text.as_bytes())?;
             None
         }
     };
@@ -82,21 +82,5 @@ pub fn run(
         stdout,
         summary,
         warnings,
-    })
-}
-
-/// Writes `text` to `path`, creating its directory.
-pub fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|source| CliError::Io {
-            action: "cannot create directory",
-            path: dir.to_path_buf(),
-            source,
-        })?;
-    }
-    std::fs::write(path, text).map_err(|source| CliError::Io {
-        action: "cannot write",
-        path: path.to_path_buf(),
-        source,
     })
 }

@@ -1,5 +1,6 @@
-//! Trajectory files: CSV and ROS-style JSON.
+//! Trajectory files: CSV and ROS-style JSON, and the atomic writing of every file.
 
+pub mod atomic;
 mod csv;
 mod json;
 
