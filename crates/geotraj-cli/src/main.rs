@@ -25,6 +25,7 @@ use robot_source::{load_robot, ChainSelection};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::time::Duration;
 use values::{parse_joints, positive};
 
 /// The `--metric` grammar, printed after `plan --help` and `compare --help`.
@@ -77,6 +78,30 @@ impl RobotArgs {
                 tip: self.tip.clone(),
             },
         )
+    }
+}
+
+/// The default of `--max-solve-time` (s).
+const DEFAULT_MAX_SOLVE_TIME: f64 = 5.0;
+
+#[derive(clap::Args)]
+struct BudgetArgs {
+    /// Work budget (s, wall clock) of the boundary-value solves of the move, every branch of
+    /// a pose end included: a solve still running then stops with an error naming the
+    /// methods tried.
+    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_MAX_SOLVE_TIME, allow_hyphen_values = true)]
+    max_solve_time: f64,
+}
+
+impl BudgetArgs {
+    fn duration(&self) -> Result<Duration, CliError> {
+        let seconds = positive("--max-solve-time", self.max_solve_time)?;
+        Duration::try_from_secs_f64(seconds).map_err(|_| {
+            CliError::argument(
+                "--max-solve-time",
+                format!("{seconds} s is too long to represent"),
+            )
+        })
     }
 }
 
@@ -164,13 +189,13 @@ enum Command {
         /// Duration of the move (s).
         #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
         duration: f64,
-        /// Sample rate (Hz).
+        /// Sample rate (Hz); duration x rate is at most 1000000 samples.
         #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
         rate: f64,
         /// Integrator: dopri5 (adaptive, default) or rk4 (fixed step, the paper's).
         #[arg(long, default_value = "dopri5")]
         integrator: String,
-        /// RK4 steps over the whole move.
+        /// RK4 steps over the whole move (1 to 100000).
         #[arg(long, default_value_t = 2000)]
         rk4_steps: usize,
         /// DOPRI5 relative and absolute tolerance.
@@ -212,6 +237,8 @@ enum Command {
         /// Report joint-limit violations along the path as warnings instead of errors.
         #[arg(long)]
         allow_limit_violations: bool,
+        #[command(flatten)]
+        budget: BudgetArgs,
     },
     /// Every inverse-kinematics solution of a tool pose, its branch and FK residual.
     Ik {
@@ -261,6 +288,8 @@ enum Command {
         /// Directory for the overlay plots.
         #[arg(long, default_value = "out/compare")]
         out: PathBuf,
+        #[command(flatten)]
+        budget: BudgetArgs,
     },
     /// Print the tool pose at a configuration.
     Fk {
@@ -354,7 +383,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
             lambda,
             length_scale,
             out,
+            budget,
         } => {
+            let max_solve_time = budget.duration()?;
             let robot = robot.load()?;
             let start = parse_joints("--from", &from, false)?;
             let goal = endpoint(
@@ -377,6 +408,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     ..Default::default()
                 },
                 limits: LimitPolicy::Report,
+                max_solve_time: Some(max_solve_time),
                 ..Default::default()
             };
             let planner = Planner::new(&robot, options);
@@ -415,7 +447,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
             time_law,
             out,
             allow_limit_violations,
+            budget,
         } => {
+            let max_solve_time = budget.duration()?;
             if let Some(path) = &out {
                 output::atomic::TrajectoryFormat::of("--out", path)?;
             }
@@ -464,6 +498,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 } else {
                     LimitPolicy::Enforce
                 },
+                max_solve_time: Some(max_solve_time),
             };
             let planner = Planner::new(&robot, options);
             let result = commands::plan::run(&planner, from, to, &time_law, out.as_deref())?;

@@ -91,7 +91,8 @@ fn weighted_singular_values_match_a_reference_svd() {
         for _ in 0..20 {
             let q: Vec<f64> = (0..n).map(|_| rng.random_range(-2.5..2.5)).collect();
             for w in [TwistWeights::pose(1e-3), TwistWeights::pose(1.0)] {
-                let ours = weighted_singular_values(&jacobian(&chain_frames(&robot, &q)), w);
+                let ours =
+                    weighted_singular_values(&jacobian(&chain_frames(&robot, &q)), w).unwrap();
                 let reference = reference_singular_values(&robot, &q, w);
                 assert_eq!(ours.count, n.min(6));
                 assert_eq!(reference.len(), n.min(6));
@@ -143,7 +144,8 @@ fn the_smallest_singular_value_squared_is_the_smallest_eigenvalue_of_the_pose_me
         let s = weighted_singular_values(
             &jacobian(&chain_frames(&robot, &q)),
             TwistWeights::pose(1e-3),
-        );
+        )
+        .unwrap();
         assert!(
             (s.smallest * s.smallest - lo).abs() <= 1e-9 * hi,
             "{} vs {lo}",
@@ -174,7 +176,7 @@ fn the_rs06l_wrist_angle_is_joint_5() {
         assert!((m.shoulder_distance - c.x.hypot(c.y)).abs() < 1e-12);
     }
     let q = [0.3, -0.5, -2.0, 0.7, 2e-4, -0.4];
-    let p = classify_singularity(&robot, &q, TwistWeights::pose(1e-3));
+    let p = classify_singularity(&robot, &q, TwistWeights::pose(1e-3)).unwrap();
     assert_eq!(p.kind, SingularityKind::Wrist);
     assert!((p.closeness - 2e-4).abs() < 1e-12, "{p:?}");
 }
@@ -196,7 +198,9 @@ fn bisect(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
 
 /// The unweighted Jacobian's smallest singular value (L = 1 m): zero at every singularity.
 fn sigma_min(robot: &Robot, q: &[f64]) -> f64 {
-    weighted_singular_values(&jacobian(&chain_frames(robot, q)), TwistWeights::pose(1.0)).smallest
+    weighted_singular_values(&jacobian(&chain_frames(robot, q)), TwistWeights::pose(1.0))
+        .unwrap()
+        .smallest
 }
 
 #[test]
@@ -225,7 +229,7 @@ fn elbow_and_shoulder_singularities_of_the_rs06l_are_found_and_the_jacobian_agre
         found += 1;
         let q3 = bisect(a, b, signed_elbow);
         let q = [0.2, -0.6, q3, 0.4, 0.8, 0.1];
-        let p = classify_singularity(&robot, &q, TwistWeights::pose(1e-3));
+        let p = classify_singularity(&robot, &q, TwistWeights::pose(1e-3)).unwrap();
         assert_eq!(p.kind, SingularityKind::Elbow, "q3 = {q3}: {p:?}");
         assert!(p.closeness < 1e-9, "{p:?}");
         assert!(sigma_min(&robot, &q) < 1e-9, "J is singular at the elbow");
@@ -250,7 +254,7 @@ fn elbow_and_shoulder_singularities_of_the_rs06l_are_found_and_the_jacobian_agre
         .expect("the wrist centre crosses axis 1");
     let q2 = bisect(pair[0], pair[1], signed_shoulder);
     let q = q_of(q2);
-    let p = classify_singularity(&robot, &q, TwistWeights::pose(1e-3));
+    let p = classify_singularity(&robot, &q, TwistWeights::pose(1e-3)).unwrap();
     assert_eq!(p.kind, SingularityKind::Shoulder, "{p:?}");
     assert!(p.closeness < 1e-9, "{p:?}");
     let c = centre(&q);
@@ -266,7 +270,7 @@ fn other_arms_get_the_generic_kind_with_the_smallest_singular_value() {
     let robot = builtin_robot("panda").unwrap();
     let q = [0.1, -0.3, 0.2, -1.8, 0.3, 1.6, 0.4];
     let w = TwistWeights::pose(1e-3);
-    let p = classify_singularity(&robot, &q, w);
+    let p = classify_singularity(&robot, &q, w).unwrap();
     assert_eq!(p.kind, SingularityKind::Other);
     let reference = reference_singular_values(&robot, &q, w);
     assert!((p.closeness - reference[5]).abs() <= 1e-12 * reference[0]);

@@ -417,6 +417,37 @@ pub enum Error {
         /// The attempts that failed, first tried first.
         attempts: Vec<AttemptFailure>,
     },
+    /// The solve ran out of its work budget ([`crate::geodesic::Deadline`],
+    /// [`crate::planner::PlanOptions::max_solve_time`]): the attempt running when it ran out,
+    /// and the attempts that had failed before it, first tried first.
+    #[error(
+        "the solve did not finish within its time budget of {budget} s{}{}",
+        during.map(|a| format!(" (stopped during {a})")).unwrap_or_default(),
+        if failed.is_empty() { String::new() } else {
+            format!("; failed before: {}", attempt::describe_failures(failed))
+        }
+    )]
+    SolveTimeExceeded {
+        /// The budget (s).
+        budget: f64,
+        /// The attempt that was running.
+        during: Option<Attempt>,
+        /// The attempts that failed before it.
+        failed: Vec<AttemptFailure>,
+    },
+    /// The singular-value decomposition of a weighted Jacobian did not converge within its
+    /// iteration cap, or the matrix was not finite.
+    #[error(
+        "the singular values of the weighted Jacobian could not be computed: {}",
+        if *.finite { format!("no convergence in {max_iterations} iterations") }
+        else { "it has a NaN or infinite entry".to_string() }
+    )]
+    SingularValuesFailed {
+        /// False when the matrix had a NaN or infinite entry.
+        finite: bool,
+        /// The iteration cap.
+        max_iterations: usize,
+    },
     /// The collocation solve of the boundary-value problem did not converge (it does not
     /// contract, runs away, or needs a polynomial above the highest degree).
     #[error(

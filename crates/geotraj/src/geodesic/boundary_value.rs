@@ -1,6 +1,7 @@
 //! The boundary-value problem: the geodesic from `q0` (s = 0) to `q1` (s = 1) in a metric, by
 //! shooting ([`super::shooting`]) or Chebyshev collocation ([`super::collocation`]).
 
+use super::collocation::chebyshev::MAX_CACHED_DEGREE;
 use super::collocation::continuation::{continue_to_goal, Continued};
 use super::collocation::preconditioned_iteration::{
     solve_by_collocation, CollocationOptions, CollocationSolution,
@@ -164,6 +165,10 @@ pub struct Geodesic {
 /// stops (runaway joint speed or singular `G`) and the solve then fails, the error is an
 /// [`Error::Singularity`] naming the singularity where the straight line stopped.
 ///
+/// The guards' deadline ([`Guards::deadline`]) bounds the whole solve: every integration step,
+/// Newton step and collocation iteration checks it, and reaching it ends the solve with
+/// [`Error::SolveTimeExceeded`] naming the attempt that was running and the failures before it.
+///
 /// Errors: wrong lengths or non-finite values, invalid metric or options, a pose-only metric
 /// on a robot with more than 6 joints ([`Error::RankDeficientMetric`]), a singularity that no
 /// damped Newton step avoids ([`Error::Singularity`], with the runaway or singular-metric stop
@@ -194,7 +199,18 @@ pub fn solve_geodesic(
             "positive and finite",
             options.collocation.tolerance,
         )?;
+        if !(2..=MAX_CACHED_DEGREE).contains(&options.collocation.max_degree) {
+            return Err(Error::InvalidParameter {
+                name: "highest collocation degree",
+                requirement: "from 2 to 128 (the largest Chebyshev grid)",
+                value: options.collocation.max_degree as f64,
+            });
+        }
     }
+    let collocation = CollocationOptions {
+        deadline: options.guards.deadline,
+        ..options.collocation
+    };
     let speed_limit = options.guards.runaway_factor * q1.sub(&q0).max_abs().max(1e-3);
     let mut failures: Vec<AttemptFailure> = Vec::new();
     // The initial velocity of the continuation's unresolved polynomial, a start for shooting.
@@ -204,7 +220,7 @@ pub fn solve_geodesic(
     for &attempt in attempts {
         let outcome = match attempt {
             Attempt::Collocation => {
-                solve_by_collocation(robot, metric, &q0, &q1, &options.collocation, speed_limit)
+                solve_by_collocation(robot, metric, &q0, &q1, &collocation, speed_limit)
                     .map(|c| collocated(c, q1))
             }
             Attempt::Continuation => {
@@ -223,7 +239,7 @@ pub fn solve_geodesic(
                     metric,
                     &q0,
                     &q1,
-                    &options.collocation,
+                    &collocation,
                     options.tolerance,
                     speed_limit,
                 ) {
@@ -261,6 +277,7 @@ pub fn solve_geodesic(
                         Some(located @ Error::Singularity { .. }) => located,
                         _ => locate_singularity(robot, metric, e, false),
                     }),
+                    Err(e @ Error::SolveTimeExceeded { .. }) => Err(e),
                     // Not a failure of the method: an invalid start or option.
                     Err(e) => return Err(e),
                 }
@@ -270,6 +287,13 @@ pub fn solve_geodesic(
             Ok(mut g) => {
                 g.report.failures = failures;
                 return Ok(g);
+            }
+            Err(Error::SolveTimeExceeded { budget, .. }) => {
+                return Err(Error::SolveTimeExceeded {
+                    budget,
+                    during: Some(attempt),
+                    failed: failures,
+                })
             }
             Err(error) => failures.push(AttemptFailure { attempt, error }),
         }

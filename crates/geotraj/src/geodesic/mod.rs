@@ -7,6 +7,7 @@
 
 mod boundary_value;
 pub(crate) mod collocation;
+mod deadline;
 mod length;
 mod path;
 pub(crate) mod shooting;
@@ -19,10 +20,12 @@ pub use boundary_value::{
     SolveReport, SolvedBy,
 };
 pub use collocation::preconditioned_iteration::CollocationOptions;
+pub(crate) use deadline::check_deadline;
+pub use deadline::Deadline;
 pub use length::{joint_line_length, metric_speed, path_length};
 pub use path::{GeodesicPath, PathStep};
 pub use shooting::dopri5::Dopri5Options;
-pub use shooting::integrator::{Integration, Integrator};
+pub use shooting::integrator::{Integration, Integrator, MAX_RK4_STEPS};
 pub use state::PathState;
 pub use system::Guards;
 

@@ -65,7 +65,11 @@ pub fn locate_singularity(
     if q.len() != robot.dof() || !q.iter().all(|x| x.is_finite()) {
         return stop;
     }
-    let proximity = classify_singularity(robot, &q, pose_twist_weights(metric));
+    // Where the singular values cannot be computed (a Jacobian out of range), the stop
+    // itself is the most specific error there is.
+    let Ok(proximity) = classify_singularity(robot, &q, pose_twist_weights(metric)) else {
+        return stop;
+    };
     let p = chain_frames(robot, &q).tool_position();
     Error::Singularity {
         kind: proximity.kind,

@@ -14,6 +14,9 @@ pub struct Guards {
     /// A joint speed `|dq_i/ds|` above `runaway_factor * max(|v0|_inf, 1e-3)` is a runaway.
     /// A geodesic keeps its metric speed; joint speeds grow that much only near a singularity.
     pub runaway_factor: f64,
+    /// When the integration must stop ([`Error::SolveTimeExceeded`]), checked once per step;
+    /// `None`: no time budget.
+    pub deadline: Option<super::Deadline>,
 }
 
 impl Default for Guards {
@@ -21,6 +24,7 @@ impl Default for Guards {
         Guards {
             singular_threshold: DEFAULT_SINGULAR_THRESHOLD,
             runaway_factor: 100.0,
+            deadline: None,
         }
     }
 }
@@ -47,6 +51,12 @@ impl<'a> GeodesicSystem<'a> {
             guards,
             speed_limit: guards.runaway_factor * v0max.max(1e-3),
         }
+    }
+
+    /// `Ok` before the guards' deadline (or without one), [`Error::SolveTimeExceeded`] after.
+    #[inline]
+    pub fn check_deadline(&self) -> Result<(), Error> {
+        super::check_deadline(self.guards.deadline.as_ref())
     }
 
     /// `d(q, v)/ds` at `s`, or why the integration must stop there. Allocates nothing (except

@@ -330,7 +330,12 @@ pub fn solve_to_pose(
                     length_regularized,
                 }))
             }
-            Err(e @ (Error::InvalidParameter { .. } | Error::JointCount { .. })) => return Err(e),
+            // The budget is the whole plan's: the branches not yet tried cannot use it either.
+            Err(
+                e @ (Error::InvalidParameter { .. }
+                | Error::JointCount { .. }
+                | Error::SolveTimeExceeded { .. }),
+            ) => return Err(e),
             Err(error) => BranchOutcome::Failed {
                 error,
                 given_metric_failure,

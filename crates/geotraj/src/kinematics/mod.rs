@@ -16,7 +16,7 @@ pub use motion::{
 };
 pub use singularity::{
     classify_singularity, spherical_wrist_measures, weighted_singular_values, SingularityProximity,
-    SphericalWristMeasures, TwistWeights, WeightedSingularValues,
+    SphericalWristMeasures, TwistWeights, WeightedSingularValues, MAX_SVD_ITERATIONS,
 };
 pub(crate) use spherical_wrist::Line;
 pub use spherical_wrist::SphericalWrist;

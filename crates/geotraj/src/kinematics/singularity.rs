@@ -28,6 +28,7 @@ use super::frames::{chain_frames, ChainFrames};
 use super::jacobian::{jacobian, Jacobian};
 use super::spherical_wrist::SphericalWrist;
 use crate::branch::SingularityKind;
+use crate::error::Error;
 use crate::linalg::MAX_JOINTS;
 use crate::robot::Robot;
 use nalgebra::{SMatrix, Vector3};
@@ -65,8 +66,19 @@ pub struct WeightedSingularValues {
     pub weakest_direction: [f64; 6],
 }
 
+/// The iteration cap of the singular-value decomposition in [`weighted_singular_values`]
+/// (nalgebra's implicit-shift QR on a 6-column matrix converges in a few dozen).
+pub const MAX_SVD_ITERATIONS: usize = 1000;
+
 /// The singular values of `W^{1/2} J` (6 x n). Allocates nothing.
-pub fn weighted_singular_values(jac: &Jacobian, w: TwistWeights) -> WeightedSingularValues {
+///
+/// Errors: [`Error::SingularValuesFailed`] when the weighted Jacobian has a NaN or infinite
+/// entry (weights or a configuration out of range) or the decomposition does not converge in
+/// [`MAX_SVD_ITERATIONS`].
+pub fn weighted_singular_values(
+    jac: &Jacobian,
+    w: TwistWeights,
+) -> Result<WeightedSingularValues, Error> {
     let n = jac.dof();
     let (sl, sa) = (w.linear.sqrt(), w.angular.sqrt());
     let mut m = SMatrix::<f64, MAX_JOINTS, 6>::zeros();
@@ -78,7 +90,18 @@ pub fn weighted_singular_values(jac: &Jacobian, w: TwistWeights) -> WeightedSing
     }
     // (W^{1/2} J)^T = U S V^T, so W^{1/2} J = V S U^T: the task-space directions are V's
     // columns, the rows of v_t.
-    let svd = m.svd_unordered(false, true);
+    if !m.iter().all(|x| x.is_finite()) {
+        return Err(Error::SingularValuesFailed {
+            finite: false,
+            max_iterations: MAX_SVD_ITERATIONS,
+        });
+    }
+    let svd = m
+        .try_svd_unordered(false, true, f64::EPSILON, MAX_SVD_ITERATIONS)
+        .ok_or(Error::SingularValuesFailed {
+            finite: true,
+            max_iterations: MAX_SVD_ITERATIONS,
+        })?;
     let mut order = [0, 1, 2, 3, 4, 5];
     order.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
     let values = order.map(|i| svd.singular_values[i]);
@@ -88,12 +111,12 @@ pub fn weighted_singular_values(jac: &Jacobian, w: TwistWeights) -> WeightedSing
         Some(vt) => std::array::from_fn(|c| vt[(weakest, c)]),
         None => [0.0; 6],
     };
-    WeightedSingularValues {
+    Ok(WeightedSingularValues {
         values,
         count,
         smallest: if count == 0 { 0.0 } else { values[count - 1] },
         weakest_direction,
-    }
+    })
 }
 
 /// The three singularity measures of a spherical-wrist arm at one configuration.
@@ -211,11 +234,17 @@ const WRIST_TOLERANCE: f64 = 1e-9;
 /// Builds the arm's [`SphericalWrist`] geometry (a few forward kinematics and a small
 /// allocation): meant for diagnosis, not for the ODE right-hand side.
 ///
+/// Errors: those of [`weighted_singular_values`].
+///
 /// # Panics
 /// If `q.len() != robot.dof()`.
-pub fn classify_singularity(robot: &Robot, q: &[f64], w: TwistWeights) -> SingularityProximity {
+pub fn classify_singularity(
+    robot: &Robot,
+    q: &[f64],
+    w: TwistWeights,
+) -> Result<SingularityProximity, Error> {
     let frames = chain_frames(robot, q);
-    let singular_values = weighted_singular_values(&jacobian(&frames), w);
+    let singular_values = weighted_singular_values(&jacobian(&frames), w)?;
     match SphericalWrist::new(robot, WRIST_TOLERANCE) {
         Ok(arm) => {
             let m = spherical_wrist_measures(&arm, &frames);
@@ -232,14 +261,14 @@ pub fn classify_singularity(robot: &Robot, q: &[f64], w: TwistWeights) -> Singul
                 .into_iter()
                 .min_by(|a, b| a.1.total_cmp(&b.1))
                 .expect("three candidates");
-            SingularityProximity {
+            Ok(SingularityProximity {
                 kind,
                 closeness,
                 sine,
                 singular_values,
-            }
+            })
         }
-        Err(_) => SingularityProximity {
+        Err(_) => Ok(SingularityProximity {
             kind: SingularityKind::Other,
             closeness: singular_values.smallest,
             sine: if singular_values.values[0] > 0.0 {
@@ -248,6 +277,6 @@ pub fn classify_singularity(robot: &Robot, q: &[f64], w: TwistWeights) -> Singul
                 0.0
             },
             singular_values,
-        },
+        }),
     }
 }

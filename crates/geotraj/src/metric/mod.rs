@@ -11,7 +11,7 @@ mod spec;
 
 pub use christoffel::{christoffel_symbols, metric_tensor_derivative, Christoffel};
 pub use joint::JointMetric;
-pub use pose::PoseMetric;
+pub use pose::{PoseMetric, MAX_LENGTH_SCALE, MIN_LENGTH_SCALE};
 pub(crate) use residual::geodesic_residual_pair;
 pub use residual::{geodesic_residual, ResidualGeometry};
 pub use spec::{parse_metric, MetricSpecError};
@@ -118,6 +118,23 @@ impl Metric {
         }
         for t in &self.terms {
             Error::require_positive("metric weight", "positive and finite", t.weight)?;
+            // The weight a term puts on G's entries: with it the entries and their products in
+            // the solvers stay finite.
+            let effective = match &t.term {
+                MetricTerm::Pose(p) => {
+                    p.validate()?;
+                    t.weight * p.linear_weight().max(p.angular_weight())
+                }
+                _ => t.weight,
+            };
+            if !(1e-150..=1e150).contains(&effective) {
+                return Err(Error::InvalidParameter {
+                    name: "metric term weight (for a pose term: times 1/L^2)",
+                    requirement: "from 1e-150 to 1e150, so that G and the products of its \
+                                  entries stay finite",
+                    value: effective,
+                });
+            }
             match &t.term {
                 MetricTerm::Pose(p) => p.validate()?,
                 MetricTerm::Joint(k) => k.validate(robot.dof())?,

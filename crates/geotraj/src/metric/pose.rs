@@ -8,6 +8,15 @@
 
 use crate::error::Error;
 
+/// The smallest length scale `L` (m) accepted: the weight `1 / L^2` is then 1e120, and the
+/// metric's entries (sums of products of that weight with Jacobian entries) and their
+/// products in the solvers stay far from overflow (below about 1e-154, `1 / L^2` itself is
+/// infinite).
+pub const MIN_LENGTH_SCALE: f64 = 1e-60;
+
+/// The largest length scale `L` (m) accepted (`1 / L^2` = 1e-120, far from underflow).
+pub const MAX_LENGTH_SCALE: f64 = 1e60;
+
 /// The pose metric with position length scale `L` (m): position differences are measured in
 /// units of `L`. The paper works in mm, which is `L = 1e-3`. For a non-singular 6-joint arm the
 /// geodesic does not depend on `L` (docs/design.md section 4).
@@ -31,8 +40,17 @@ impl PoseMetric {
         2.0
     }
 
-    /// Checks that `L` is positive and finite.
+    /// Checks that `L` is in `[MIN_LENGTH_SCALE, MAX_LENGTH_SCALE]`.
     pub fn validate(&self) -> Result<(), Error> {
-        Error::require_positive("length scale", "positive and finite (m)", self.length_scale)
+        Error::require_positive("length scale", "positive and finite (m)", self.length_scale)?;
+        if !(MIN_LENGTH_SCALE..=MAX_LENGTH_SCALE).contains(&self.length_scale) {
+            return Err(Error::InvalidParameter {
+                name: "length scale",
+                requirement: "from 1e-60 to 1e60 m (so that the weight 1/L^2, and products of \
+                              metric entries, stay finite)",
+                value: self.length_scale,
+            });
+        }
+        Ok(())
     }
 }

@@ -37,7 +37,7 @@ pub use options::{
 pub use plan::{BranchChoice, Plan};
 
 use crate::error::Error;
-use crate::geodesic::{solve_geodesic, Geodesic, Guards};
+use crate::geodesic::{solve_geodesic, BoundaryValueOptions, Deadline, Geodesic, Guards};
 use crate::goal::{solve_to_pose, GoalOptions, PoseGoalPlan};
 use crate::metric::Metric;
 use crate::robot::Robot;
@@ -87,18 +87,21 @@ impl<'a> Planner<'a> {
     /// [`solve_to_pose`]; the solver's errors ([`Error::Singularity`] naming where the path
     /// meets a singularity, [`Error::RankDeficientMetric`], non-convergence); a joint limit
     /// crossed along the path ([`Error::LimitViolation`], with [`LimitPolicy::Enforce`]);
-    /// [`Error::PoseAtBothEnds`].
+    /// [`Error::PoseAtBothEnds`]; the work budget [`PlanOptions::max_solve_time`] used up
+    /// ([`Error::SolveTimeExceeded`]).
     pub fn plan(&self, from: impl Into<Endpoint>, to: impl Into<Endpoint>) -> Result<Plan, Error> {
         self.options.validate()?;
         self.metric.validate(self.robot)?;
+        let mut bv = self.options.boundary_value();
+        bv.guards.deadline = self.options.max_solve_time.and_then(Deadline::after);
         match (from.into(), to.into()) {
             (Endpoint::Joints(a), Endpoint::Joints(b)) => {
-                let (geodesic, solve_time) = self.solve(&a, &b)?;
+                let (geodesic, solve_time) = self.solve(&a, &b, &bv)?;
                 self.finish(geodesic, self.metric.clone(), None, solve_time)
             }
             (Endpoint::Joints(a), Endpoint::Pose(pose)) => {
                 let t0 = Instant::now();
-                let selection = self.select_branch("start", &a, &pose)?;
+                let selection = self.select_branch("start", &a, &pose, &bv)?;
                 let solve_time = t0.elapsed();
                 self.finish(
                     selection.geodesic().clone(),
@@ -111,16 +114,10 @@ impl<'a> Planner<'a> {
                 // The geodesic from the goal to each branch of the start pose is the move's
                 // path reversed: the shortest of them chooses the start.
                 let t0 = Instant::now();
-                let selection = self.select_branch("goal", &b, &pose)?;
+                let selection = self.select_branch("goal", &b, &pose, &bv)?;
                 let start = selection.goal().to_vec();
                 let metric = selection.chosen_metric().clone();
-                let geodesic = solve_geodesic(
-                    self.robot,
-                    &metric,
-                    &start,
-                    &b,
-                    &self.options.boundary_value(),
-                )?;
+                let geodesic = solve_geodesic(self.robot, &metric, &start, &b, &bv)?;
                 let solve_time = t0.elapsed();
                 self.finish(
                     geodesic,
@@ -134,17 +131,16 @@ impl<'a> Planner<'a> {
     }
 
     /// The geodesic between two configurations, both checked against the limits.
-    fn solve(&self, q0: &[f64], q1: &[f64]) -> Result<(Geodesic, Duration), Error> {
+    fn solve(
+        &self,
+        q0: &[f64],
+        q1: &[f64],
+        bv: &BoundaryValueOptions,
+    ) -> Result<(Geodesic, Duration), Error> {
         let q0 = self.robot.check_configuration("start", q0)?;
         let q1 = self.robot.check_configuration("goal", q1)?;
         let t0 = Instant::now();
-        let geodesic = solve_geodesic(
-            self.robot,
-            &self.metric,
-            &q0,
-            &q1,
-            &self.options.boundary_value(),
-        )?;
+        let geodesic = solve_geodesic(self.robot, &self.metric, &q0, &q1, bv)?;
         Ok((geodesic, t0.elapsed()))
     }
 
@@ -155,11 +151,12 @@ impl<'a> Planner<'a> {
         what: &str,
         q: &[f64],
         pose: &IsometryMatrix3<f64>,
+        bv: &BoundaryValueOptions,
     ) -> Result<PoseGoalPlan, Error> {
         self.robot.check_configuration(what, q)?;
         let p = &self.options.pose_end;
         let options = GoalOptions {
-            boundary_value: self.options.boundary_value(),
+            boundary_value: *bv,
             regularization: p.regularization,
             all_branches: p.all_branches,
             allow_singular_goal: p.allow_singular_goal,

@@ -7,6 +7,7 @@ use crate::metric::{JointMetric, Metric, MetricTerm};
 use crate::robot::Robot;
 use crate::time_law::TimeLaw;
 use crate::trajectory::SamplingOptions;
+use std::time::Duration;
 
 /// Default length scale `L` of the pose metric (m): positions count in millimetres, the paper's
 /// units, so that one millimetre of travel weighs as much as one radian of tool rotation
@@ -98,6 +99,11 @@ pub struct PlanOptions {
     pub pose_end: PoseEndOptions,
     /// Joint limits along the path.
     pub limits: LimitPolicy,
+    /// The work budget of one [`crate::planner::Planner::plan`]: the wall-clock time its
+    /// boundary-value solves (every branch of a pose end included) may take before it ends
+    /// with [`Error::SolveTimeExceeded`]. `None` (the default): no time budget (every solver
+    /// still has its iteration caps). The command line's default is 5 s.
+    pub max_solve_time: Option<Duration>,
 }
 
 impl Default for PlanOptions {
@@ -112,6 +118,7 @@ impl Default for PlanOptions {
             method: BoundaryValueMethod::Auto,
             pose_end: PoseEndOptions::default(),
             limits: LimitPolicy::Enforce,
+            max_solve_time: None,
         }
     }
 }
@@ -156,6 +163,13 @@ impl PlanOptions {
             "positive and finite",
             self.tolerance,
         )?;
+        if self.max_solve_time == Some(Duration::ZERO) {
+            return Err(Error::InvalidParameter {
+                name: "maximum solve time",
+                requirement: "positive (s)",
+                value: 0.0,
+            });
+        }
         if let Some(lambda) = self.pose_end.regularization {
             Error::require_positive(
                 "regularization weight lambda",

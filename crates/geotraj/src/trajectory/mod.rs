@@ -68,6 +68,11 @@ pub struct Trajectory {
     pub samples: Vec<TrajectorySample>,
 }
 
+/// The most samples a trajectory may have (`duration x rate`, checked by
+/// [`SamplingOptions::validate`] before anything is allocated): a 1000 s move at 1 kHz. A
+/// sample takes about 0.7 kB in memory and as much as a CSV line.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 /// How to turn a path into samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SamplingOptions {
@@ -93,10 +98,11 @@ impl SamplingOptions {
     pub fn validate(&self) -> Result<(), Error> {
         check_duration(self.duration)?;
         Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
-        if self.duration * self.rate > 1e8 {
+        // Checked before any allocation: a sample holds about 0.7 kB, its CSV line as much.
+        if self.duration * self.rate > MAX_SAMPLES as f64 {
             return Err(Error::InvalidParameter {
-                name: "duration x rate",
-                requirement: "at most 1e8 samples",
+                name: "number of samples (duration x rate)",
+                requirement: "at most 1000000 (MAX_SAMPLES)",
                 value: self.duration * self.rate,
             });
         }

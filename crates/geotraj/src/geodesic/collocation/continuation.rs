@@ -121,6 +121,7 @@ pub(crate) fn continue_to_goal(
         tolerance: tol,
         acceptable: acceptable.max(tol),
         speed_limit,
+        deadline: options.deadline,
     };
     // The goal at `l`, exactly `q1` at `l = 1`.
     let goal_at = |l: f64| {

@@ -47,6 +47,8 @@ pub(crate) struct NewtonLimits {
     pub acceptable: f64,
     /// The largest `|dq/ds|_inf` at the nodes.
     pub speed_limit: f64,
+    /// When the solve must stop (checked once per Newton step).
+    pub deadline: Option<crate::geodesic::Deadline>,
 }
 
 /// How a Newton solve at one degree ended.
@@ -82,6 +84,7 @@ pub(crate) fn newton_collocate(
         tolerance,
         acceptable,
         speed_limit,
+        deadline,
     } = limits;
     let n = robot.dof();
     let degree = grid.degree();
@@ -123,6 +126,7 @@ pub(crate) fn newton_collocate(
     let (mut r, mut size) = residuals(q, &mut v, &mut a, evaluations);
     let mut previous = f64::INFINITY;
     for k in 0..MOST_STEPS {
+        crate::geodesic::check_deadline(deadline.as_ref())?;
         let speed = max_abs_of(&v);
         if !size.is_finite() || speed > speed_limit {
             return Err(fail(
@@ -286,6 +290,7 @@ mod tests {
             tolerance: 1e-12,
             acceptable: 1e-12,
             speed_limit: f64::INFINITY,
+            deadline: None,
         };
         let mut evaluations = 0;
         let level =
@@ -322,6 +327,7 @@ mod tests {
             tolerance: 1e-12,
             acceptable: 1e-12,
             speed_limit: 0.1,
+            deadline: None,
         };
         let e = newton_collocate(&robot, &metric, grid, &mut q, limits, 0, &mut 0)
             .err()

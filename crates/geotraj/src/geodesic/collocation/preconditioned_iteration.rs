@@ -57,6 +57,9 @@ pub struct CollocationOptions {
     pub max_iterations: usize,
     /// `G` with a Jacobi-scaled reciprocal condition below this at a node is singular.
     pub singular_threshold: f64,
+    /// When the solve must stop ([`Error::SolveTimeExceeded`]), checked once per iteration;
+    /// `None`: no time budget. [`crate::geodesic::solve_geodesic`] sets it from its guards.
+    pub deadline: Option<crate::geodesic::Deadline>,
 }
 
 impl Default for CollocationOptions {
@@ -66,6 +69,7 @@ impl Default for CollocationOptions {
             max_degree: super::chebyshev::MAX_CACHED_DEGREE,
             max_iterations: 60,
             singular_threshold: crate::metric::DEFAULT_SINGULAR_THRESHOLD,
+            deadline: None,
         }
     }
 }
@@ -527,6 +531,7 @@ impl<'a> Stage<'a> {
         let mut f = vec![0.0; len];
         self.flatten_into(&mut x);
         for k in 0..options.max_iterations {
+            crate::geodesic::check_deadline(options.deadline.as_ref())?;
             self.set_flat(&x);
             let size = self.correction(&mut f)?;
             let speed = fastest!(max_abs_of(&self.v));

@@ -211,6 +211,7 @@ pub fn integrate_dopri5(
         if h < 1e-12 {
             return Err(Error::StepSizeUnderflow { s, step: h });
         }
+        sys.check_deadline()?;
         let last = s + h >= 1.0 - 1e-12;
         let h_try = if last { 1.0 - s } else { h };
         let st = step(sys, s, &y, &f, h_try)?;
@@ -247,6 +248,7 @@ pub fn dopri5_on_grid(
     let mut y = *y0;
     let mut f = sys.derivative(0.0, &y)?;
     for w in grid.windows(2) {
+        sys.check_deadline()?;
         let st = step(sys, w[0], &y, &f, w[1] - w[0])?;
         (y, f) = (st.y1, st.f1);
     }
@@ -264,6 +266,7 @@ pub fn dopri5_path_on_grid(
     let mut f = sys.derivative(0.0, &y)?;
     let mut steps = Vec::with_capacity(grid.len().saturating_sub(1));
     for w in grid.windows(2) {
+        sys.check_deadline()?;
         let st = step(sys, w[0], &y, &f, w[1] - w[0])?;
         steps.push(st.dense);
         (y, f) = (st.y1, st.f1);

@@ -7,6 +7,10 @@ use crate::geodesic::path::GeodesicPath;
 use crate::geodesic::state::PathState;
 use crate::geodesic::system::GeodesicSystem;
 
+/// The most RK4 steps [`Integrator::validate`] accepts: the dense path keeps one step of about
+/// 1 kB (12 joints), so this bounds it at about 100 MB.
+pub const MAX_RK4_STEPS: usize = 100_000;
+
 /// How to integrate the geodesic equation over `s in [0, 1]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
@@ -26,7 +30,7 @@ impl Default for Integrator {
 }
 
 impl Integrator {
-    /// Checks step count and tolerances.
+    /// Checks step count (from 1 to [`MAX_RK4_STEPS`]) and tolerances.
     pub fn validate(&self) -> Result<(), Error> {
         match *self {
             Integrator::Rk4 { steps: 0 } => Err(Error::InvalidParameter {
@@ -46,6 +50,11 @@ impl Integrator {
                     o.atol,
                 )
             }
+            Integrator::Rk4 { steps } if steps > MAX_RK4_STEPS => Err(Error::InvalidParameter {
+                name: "RK4 step count",
+                requirement: "at most 100000 (MAX_RK4_STEPS)",
+                value: steps as f64,
+            }),
             Integrator::Rk4 { .. } => Ok(()),
         }
     }

@@ -187,6 +187,7 @@ pub(crate) fn shoot_with_newton(
                 detail: String::new(),
             });
         }
+        crate::geodesic::check_deadline(guards.deadline.as_ref())?;
         iterations += 1;
         // dF/dv0: differences on a coarse frozen step sequence, refreshed when Broyden's
         // updates stop giving fast convergence.

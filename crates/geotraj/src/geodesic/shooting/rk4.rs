@@ -34,8 +34,10 @@ pub fn integrate_rk4(
     let h = 1.0 / steps as f64;
     let mut y = *y0;
     let mut f = sys.derivative(0.0, &y)?;
+    // `steps` is at most `MAX_RK4_STEPS` (checked by `Integrator::validate`).
     let mut path = Vec::with_capacity(steps);
     for k in 0..steps {
+        sys.check_deadline()?;
         let s = k as f64 * h;
         let y1 = rk4_step(sys, s, &y, &f, h)?;
         let f1 = sys.derivative(s + h, &y1)?;
@@ -49,6 +51,7 @@ pub fn integrate_rk4(
 pub fn rk4_on_grid(sys: &GeodesicSystem, y0: &PathState, grid: &[f64]) -> Result<PathState, Error> {
     let mut y = *y0;
     for w in grid.windows(2) {
+        sys.check_deadline()?;
         let f = sys.derivative(w[0], &y)?;
         y = rk4_step(sys, w[0], &y, &f, w[1] - w[0])?;
     }
