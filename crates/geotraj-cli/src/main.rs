@@ -10,6 +10,7 @@ mod output;
 mod planning;
 mod plot;
 mod pose_arg;
+mod report;
 mod robot_source;
 mod summary;
 mod values;
@@ -210,6 +211,9 @@ enum Command {
         /// Report joint-limit violations along the path as warnings instead of errors.
         #[arg(long)]
         allow_limit_violations: bool,
+        /// Also write a self-contained HTML report: the arm moving in 3D, charts, summary.
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// Every inverse-kinematics solution of a tool pose, its branch and FK residual.
     Ik {
@@ -259,6 +263,9 @@ enum Command {
         /// Directory for the overlay plots.
         #[arg(long, default_value = "out/compare")]
         out: PathBuf,
+        /// Also write a self-contained HTML report: every method's arm in 3D, charts, table.
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// Print the tool pose at a configuration.
     Fk {
@@ -352,6 +359,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             lambda,
             length_scale,
             out,
+            report,
         } => {
             let robot = robot.load()?;
             let start = parse_joints("--from", &from, false)?;
@@ -378,7 +386,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 ..Default::default()
             };
             let planner = Planner::new(&robot, options);
-            print(&commands::compare::run(&planner, &start, goal, &out)?);
+            print(&commands::compare::run(
+                &planner,
+                &start,
+                goal,
+                &out,
+                report.as_deref(),
+            )?);
         }
         Command::Fk {
             robot,
@@ -413,6 +427,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             time_law,
             out,
             allow_limit_violations,
+            report,
         } => {
             let robot = robot.load()?;
             let format = pose_format.format();
@@ -461,7 +476,14 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 },
             };
             let planner = Planner::new(&robot, options);
-            let result = commands::plan::run(&planner, from, to, &time_law, out.as_deref())?;
+            let result = commands::plan::run(
+                &planner,
+                from,
+                to,
+                &time_law,
+                out.as_deref(),
+                report.as_deref(),
+            )?;
             for w in &result.warnings {
                 eprintln!("{w}");
             }

@@ -328,13 +328,15 @@ pub fn write_comparison_figures(c: &Comparison, dir: &Path) -> Result<Vec<PathBu
     Ok(written)
 }
 
-/// Compares, and returns the table followed by the files written into `out_dir`. Every
+/// Compares, writes the figures into `out_dir` and the HTML report `html`, and returns the
+/// table followed by the files written. Every
 /// method's length is measured in the planner's metric.
 pub fn run(
     planner: &Planner,
     start: &[f64],
     goal: Endpoint,
     out_dir: &Path,
+    html: Option<&Path>,
 ) -> Result<String, CliError> {
     let c = compare(planner, start, goal)?;
     let (robot, options) = (planner.robot(), planner.options());
@@ -347,7 +349,14 @@ pub fn run(
         describe_integrator(&options.integrator)
     );
     report.push_str(&comparison_table(robot, planner.metric(), &c));
-    for path in write_comparison_figures(&c, out_dir)? {
+    if let Some(path) = html {
+        crate::report::write_comparison_report(path, planner, &c, &report)?;
+    }
+    for path in write_comparison_figures(&c, out_dir)?
+        .iter()
+        .map(|p| p.as_path())
+        .chain(html)
+    {
         let _ = writeln!(report, "wrote {}", path.display());
     }
     Ok(report)

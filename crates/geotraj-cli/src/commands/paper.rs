@@ -60,7 +60,7 @@ pub fn table2(robot: &Robot) -> String {
 
 /// Runs the example: prints Table 2, solves the geodesic from Table 3's t = 0 to t = 5 s with the
 /// paper's units (L = 1 mm), writes `DIR/trajectory.csv` and the figures, and compares it with
-/// the baselines. Returns the report.
+/// the baselines (figures and `DIR/report.html`). Returns the report.
 pub fn run(out_dir: &Path) -> Result<String, CliError> {
     let robot = rs06l();
     let options = PlanOptions {
@@ -104,6 +104,7 @@ pub fn run(out_dir: &Path) -> Result<String, CliError> {
         &TABLE3_START,
         Endpoint::Joints(TABLE3_GOAL.to_vec()),
         out_dir,
+        Some(&out_dir.join("report.html")),
     )?);
     Ok(report)
 }

@@ -20,7 +20,7 @@ pub struct PlanOutput {
 }
 
 /// Plans from `from` to `to`, writes `out` (CSV, or JSON when it ends in `.json`) or returns
-/// the CSV for stdout, and summarises; with `all_branches` the summary has the table of every
+/// the CSV for stdout, writes the HTML `report`, and summarises; with `all_branches` the summary has the table of every
 /// branch of a pose end.
 pub fn run(
     planner: &Planner,
@@ -28,6 +28,7 @@ pub fn run(
     to: Endpoint,
     time_law: &str,
     out: Option<&Path>,
+    report: Option<&Path>,
 ) -> Result<PlanOutput, CliError> {
     if let (Endpoint::Pose(_), Endpoint::Pose(_)) = (&from, &to) {
         return Err(CliError::argument(
@@ -66,6 +67,9 @@ pub fn run(
             sample_time: plan.sample_time,
             time_law: time_law.to_string(),
         });
+    if let Some(path) = report {
+        crate::report::write_plan_report(path, planner, &plan, &summary)?;
+    }
     let stdout = match out {
         None => Some(trajectory_csv(&plan.trajectory)),
         Some(path) => {

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The HTML report in headless Chromium (issue 24): the paper's report, a 7-joint URDF arm's plan
+# and a four-method comparison, each opened from disk with the network refused and checked by
+# report-test.mjs. Usage: run.sh GEOTRAJ_BINARY [SCREENSHOT_DIR]
+set -euo pipefail
+bin=$(realpath "$1")
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+if [ ! -x /usr/bin/chromium ]; then
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp "$here/package.json" "$here/package-lock.json" "$here/report-test.mjs" "$work/"
+(cd "$work" && npm ci --no-audit --no-fund --loglevel=error)
+shots=${2:-$work/shots}
+"$bin" paper --out "$work/paper" >/dev/null
+"$bin" plan --robot "$repo/crates/geotraj/tests/data/robots/panda.urdf" --tip panda_link8 \
+    --from 0,-0.3,0,-2,0,1.8,0.5 --to 0.6,0.2,-0.4,-1.5,0.5,1.4,1.0 --rate 100 \
+    --out "$work/panda.csv" --report "$work/panda.html" >/dev/null
+"$bin" compare --robot ur5 --from 0,-1.2,1.5,-1.8,-1.57,0 --to 0.6,-1.0,1.3,-1.9,-1.57,0.3 \
+    --duration 2 --rate 200 --out "$work/compare" --report "$work/compare.html" >/dev/null
+node "$work/report-test.mjs" "$shots" \
+    "$work/paper/report.html:$work/paper/trajectory.csv" \
+    "$work/panda.html:$work/panda.csv" \
+    "$work/compare.html"
