@@ -218,6 +218,11 @@ try {
 
     const charts = await page.locator('.chart canvas').count();
     check(`${label}: charts drawn`, charts >= 2, `${charts} chart canvases`);
+    // Hovering a chart shows the values under the cursor in its legend.
+    await page.locator('.chart .u-over').first().hover();
+    const shown = await page.locator('.chart').first().locator('.u-legend .u-value').allTextContents();
+    const numbers = shown.filter((v) => Number.isFinite(Number(v)));
+    check(`${label}: hovering a chart shows values`, numbers.length >= 2, shown.join(', '));
     check(`${label}: no console errors`, errors.length === 0, errors.join(' | '));
     check(`${label}: no network request`, requests.length === 0, requests.join(' '));
     console.log(`     ${label}: ${((Date.now() - started) / 1000).toFixed(1)} s`);

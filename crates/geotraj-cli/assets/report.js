@@ -330,6 +330,7 @@
       width: Math.max(chartBox.clientWidth - 12, 300),
       height: 200,
       plugins: [cursorPlugin],
+      pxAlign: 0,
       cursor: { sync: { key: sync.key }, drag: { x: true, y: false } },
       scales: { x: { time: false } },
       axes: [{ label: 't (s)' }, { label: unit, size: 70 }],
@@ -371,6 +372,14 @@
     xyz('Tool velocity', 'velocity (m/s)', 'tool_v');
     xyz('Tool acceleration', 'acceleration (m/s²)', 'tool_a');
     xyz('Tool jerk', 'jerk (m/s³)', 'tool_j');
+    // Figure 5's n, o, a (the columns of R) from the frames' rotations.
+    const frames = m(current).frames;
+    const ft = frames.map((f) => f.t);
+    const columns = [];
+    ['n', 'o', 'a'].forEach((v, col) => ['x', 'y', 'z'].forEach((a, row) => columns.push({
+      label: v + a, colour: palette[3 * col + row], t: ft, y: frames.map((f) => f.tool_r[3 * row + col]),
+    })));
+    addChart('Tool orientation n, o, a (' + name + ')', 'component (1)', columns);
     const joints = (title, unit, key) => addChart(title + ' (' + name + ')', unit,
       data.robot.joints.map((j, k) => ({ label: j.name, colour: palette[k % palette.length], t: c.t, y: c[key][k] })));
     joints('Joint positions', 'q (rad)', 'q');
