@@ -10,6 +10,7 @@ mod output;
 mod planning;
 mod plot;
 mod pose_arg;
+mod report;
 mod robot_source;
 mod summary;
 mod values;
@@ -239,6 +240,9 @@ enum Command {
         allow_limit_violations: bool,
         #[command(flatten)]
         budget: BudgetArgs,
+        /// Also write a self-contained HTML report: the arm moving in 3D, charts, summary.
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// Every inverse-kinematics solution of a tool pose, its branch and FK residual.
     Ik {
@@ -290,6 +294,9 @@ enum Command {
         out: PathBuf,
         #[command(flatten)]
         budget: BudgetArgs,
+        /// Also write a self-contained HTML report: every method's arm in 3D, charts, table.
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// Print the tool pose at a configuration.
     Fk {
@@ -384,6 +391,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             length_scale,
             out,
             budget,
+            report,
         } => {
             let max_solve_time = budget.duration()?;
             let robot = robot.load()?;
@@ -412,7 +420,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 ..Default::default()
             };
             let planner = Planner::new(&robot, options);
-            print(&commands::compare::run(&planner, &start, goal, &out)?);
+            print(&commands::compare::run(
+                &planner,
+                &start,
+                goal,
+                &out,
+                report.as_deref(),
+            )?);
         }
         Command::Fk {
             robot,
@@ -448,6 +462,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             out,
             allow_limit_violations,
             budget,
+            report,
         } => {
             let max_solve_time = budget.duration()?;
             if let Some(path) = &out {
@@ -501,7 +516,14 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 max_solve_time: Some(max_solve_time),
             };
             let planner = Planner::new(&robot, options);
-            let result = commands::plan::run(&planner, from, to, &time_law, out.as_deref())?;
+            let result = commands::plan::run(
+                &planner,
+                from,
+                to,
+                &time_law,
+                out.as_deref(),
+                report.as_deref(),
+            )?;
             for w in &result.warnings {
                 eprintln!("{w}");
             }

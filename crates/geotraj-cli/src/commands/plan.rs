@@ -21,14 +21,15 @@ pub struct PlanOutput {
 }
 
 /// Plans from `from` to `to`, writes `out` atomically (CSV or JSON by its extension) or returns
-/// the CSV for stdout, and summarises; with `all_branches` the summary has the table of every
-/// branch of a pose end.
+/// the CSV for stdout, writes the HTML `report`, and summarises; with `all_branches` the summary
+/// has the table of every branch of a pose end.
 pub fn run(
     planner: &Planner,
     from: Endpoint,
     to: Endpoint,
     time_law: &str,
     out: Option<&Path>,
+    report: Option<&Path>,
 ) -> Result<PlanOutput, CliError> {
     if let (Endpoint::Pose(_), Endpoint::Pose(_)) = (&from, &to) {
         return Err(CliError::argument(
@@ -67,6 +68,9 @@ pub fn run(
             sample_time: plan.sample_time,
             time_law: time_law.to_string(),
         });
+    if let Some(path) = report {
+        crate::report::write_plan_report(path, planner, &plan, &summary)?;
+    }
     let stdout = match out {
         None => Some(trajectory_csv(&plan.trajectory)),
         Some(path) => {
