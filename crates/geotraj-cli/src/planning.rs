@@ -2,41 +2,24 @@
 //! terms.
 
 use crate::error::CliError;
-use geotraj::geodesic::{BoundaryValueMethod, Dopri5Options, Integrator};
+use geotraj::geodesic::{BoundaryValueMethod, Integrator};
 use geotraj::planner::PlanOptions;
 use geotraj::time_law::TimeLaw;
 
-/// The method named on the command line.
+/// The method named on the command line (see [`BoundaryValueMethod`]'s `FromStr`).
 pub fn method_named(name: &str) -> Result<BoundaryValueMethod, CliError> {
-    match name {
-        "auto" => Ok(BoundaryValueMethod::Auto),
-        "shooting" => Ok(BoundaryValueMethod::Shooting),
-        "collocation" => Ok(BoundaryValueMethod::Collocation),
-        other => Err(CliError::argument(
-            "--method",
-            format!("unknown method '{other}' (auto, shooting or collocation)"),
-        )),
-    }
+    name.parse()
+        .map_err(|e: geotraj::Error| CliError::argument("--method", e.to_string()))
 }
 
-/// The integrator named on the command line.
+/// The integrator named on the command line (see [`Integrator::named`]).
 pub fn integrator_named(
     name: &str,
     rk4_steps: usize,
     tolerance: f64,
 ) -> Result<Integrator, CliError> {
-    match name {
-        "dopri5" => Ok(Integrator::Dopri5(Dopri5Options {
-            rtol: tolerance,
-            atol: tolerance,
-            ..Default::default()
-        })),
-        "rk4" => Ok(Integrator::Rk4 { steps: rk4_steps }),
-        other => Err(CliError::argument(
-            "--integrator",
-            format!("unknown integrator {other:?}; use rk4 or dopri5"),
-        )),
-    }
+    Integrator::named(name, rk4_steps, tolerance)
+        .map_err(|e| CliError::argument("--integrator", e.to_string()))
 }
 
 /// A description of an integrator for the summary.
@@ -47,17 +30,10 @@ pub fn describe_integrator(integrator: &Integrator) -> String {
     }
 }
 
-/// The time law named on the command line.
+/// The time law named on the command line (see [`TimeLaw`]'s `FromStr`).
 pub fn time_law_named(name: &str) -> Result<TimeLaw, CliError> {
-    match name {
-        "uniform" => Ok(TimeLaw::Uniform),
-        "quintic" => Ok(TimeLaw::Quintic),
-        "septic" => Ok(TimeLaw::Septic),
-        other => Err(CliError::argument(
-            "--time-law",
-            format!("unknown time law {other:?}; use uniform, quintic or septic"),
-        )),
-    }
+    name.parse()
+        .map_err(|e: geotraj::Error| CliError::argument("--time-law", e.to_string()))
 }
 
 /// A planner error in command-line terms: a singularity gets its time on the move, a pose-only

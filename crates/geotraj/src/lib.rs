@@ -9,7 +9,9 @@
 //! ## Planning a move
 //! - [`planner::Planner::plan`]: the front door. Two ends (joint values or a tool pose), a
 //!   [`planner::PlanOptions`] (metric, duration, rate, time law, solver, limits) in; the
-//!   geodesic, its samples and the solver's report out.
+//!   geodesic, its samples and the solver's report out; [`planner::NamedOptions`]: the same
+//!   options by the command line's names.
+//! - [`batch::plan_many`]: many moves on every core, results in input order.
 //!
 //! ## The robot
 //! - [`Robot`]: an immutable chain, from a DH table ([`robot::dh`]), a TOML description
@@ -38,6 +40,7 @@
 //! The library never prints and never panics on user input: every failure is an [`Error`].
 
 pub mod baselines;
+pub mod batch;
 mod branch;
 pub mod details;
 pub mod dynamics;

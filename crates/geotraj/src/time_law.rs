@@ -20,6 +20,24 @@ pub enum TimeLaw {
     Septic,
 }
 
+impl std::str::FromStr for TimeLaw {
+    type Err = Error;
+
+    /// `uniform`, `quintic` or `septic` (the command line's `--time-law` names).
+    fn from_str(name: &str) -> Result<TimeLaw, Error> {
+        match name {
+            "uniform" => Ok(TimeLaw::Uniform),
+            "quintic" => Ok(TimeLaw::Quintic),
+            "septic" => Ok(TimeLaw::Septic),
+            other => Err(Error::UnknownName {
+                what: "time law",
+                name: other.to_string(),
+                known: "uniform, quintic or septic",
+            }),
+        }
+    }
+}
+
 /// `s` and its first three time derivatives at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Phase {

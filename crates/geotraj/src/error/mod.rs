@@ -289,6 +289,27 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
+    /// A metric text that does not parse ([`crate::metric::parse_metric`]).
+    #[error("metric: {0}")]
+    Metric(#[from] crate::metric::MetricSpecError),
+    /// A name (of a time law, a boundary-value method, ...) that is not one of the known ones.
+    #[error("unknown {what} {name:?}; use {known}")]
+    UnknownName {
+        /// What was named ("time law", "method").
+        what: &'static str,
+        /// The name given.
+        name: String,
+        /// The known names, as a phrase ("uniform, quintic or septic").
+        known: &'static str,
+    },
+    /// The worker threads of a batch could not be started.
+    #[error("cannot start {threads} worker threads: {reason}")]
+    ThreadPool {
+        /// Threads asked for (0: one per core).
+        threads: usize,
+        /// The operating system's reason.
+        reason: String,
+    },
     /// The metric is singular (not positive definite) or nearly so.
     #[error(
         "the metric is singular at path parameter s = {s} (q = {q:?}): reciprocal condition \

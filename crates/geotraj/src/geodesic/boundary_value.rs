@@ -62,6 +62,24 @@ pub enum BoundaryValueMethod {
     Collocation,
 }
 
+impl std::str::FromStr for BoundaryValueMethod {
+    type Err = Error;
+
+    /// `auto`, `shooting` or `collocation` (the command line's `--method` names).
+    fn from_str(name: &str) -> Result<BoundaryValueMethod, Error> {
+        match name {
+            "auto" => Ok(BoundaryValueMethod::Auto),
+            "shooting" => Ok(BoundaryValueMethod::Shooting),
+            "collocation" => Ok(BoundaryValueMethod::Collocation),
+            other => Err(Error::UnknownName {
+                what: "method",
+                name: other.to_string(),
+                known: "auto, shooting or collocation",
+            }),
+        }
+    }
+}
+
 impl Default for BoundaryValueOptions {
     fn default() -> Self {
         BoundaryValueOptions {

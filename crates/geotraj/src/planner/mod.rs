@@ -26,15 +26,19 @@
 //! - the joint position and velocity limits along every sample ([`LimitPolicy`]).
 
 mod endpoint;
+mod named;
 mod options;
 mod plan;
+mod summary;
 
 pub use endpoint::Endpoint;
+pub use named::NamedOptions;
 pub use options::{
     default_metric, pose_metric_for, LimitPolicy, PlanOptions, PoseEndOptions, DEFAULT_LAMBDA,
     DEFAULT_LENGTH_SCALE,
 };
 pub use plan::{BranchChoice, Plan};
+pub use summary::PlanSummary;
 
 use crate::error::Error;
 use crate::geodesic::{solve_geodesic, Geodesic, Guards};

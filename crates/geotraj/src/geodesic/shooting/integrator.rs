@@ -26,6 +26,25 @@ impl Default for Integrator {
 }
 
 impl Integrator {
+    /// The integrator named `name` (the command line's `--integrator`): `dopri5` with relative
+    /// and absolute tolerance `tolerance`, or `rk4` with `rk4_steps` steps. Errors:
+    /// [`Error::UnknownName`].
+    pub fn named(name: &str, rk4_steps: usize, tolerance: f64) -> Result<Integrator, Error> {
+        match name {
+            "dopri5" => Ok(Integrator::Dopri5(Dopri5Options {
+                rtol: tolerance,
+                atol: tolerance,
+                ..Default::default()
+            })),
+            "rk4" => Ok(Integrator::Rk4 { steps: rk4_steps }),
+            other => Err(Error::UnknownName {
+                what: "integrator",
+                name: other.to_string(),
+                known: "rk4 or dopri5",
+            }),
+        }
+    }
+
     /// Checks step count and tolerances.
     pub fn validate(&self) -> Result<(), Error> {
         match *self {

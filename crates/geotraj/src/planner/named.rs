@@ -1,0 +1,117 @@
+//! [`NamedOptions`]: plan options as the command line names them (text names, plain numbers),
+//! for front ends that read options from text: job files, Python keyword arguments.
+
+use super::options::{
+    LimitPolicy, PlanOptions, PoseEndOptions, DEFAULT_LAMBDA, DEFAULT_LENGTH_SCALE,
+};
+use crate::error::Error;
+use crate::geodesic::Integrator;
+use crate::metric::parse_metric;
+use crate::planner::pose_metric_for;
+use crate::robot::Robot;
+use serde::Deserialize;
+
+/// The options of `geotraj plan`, by the names of its flags (without the dashes, `_` for
+/// `-`), with its defaults. [`NamedOptions::plan_options`] turns them into [`PlanOptions`].
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default)]
+pub struct NamedOptions {
+    /// Duration of the move (s). Default 5.
+    pub duration: f64,
+    /// Sample rate (Hz). Default 1000.
+    pub rate: f64,
+    /// The metric's text ([`parse_metric`]); `None`: the robot's default
+    /// ([`pose_metric_for`] with `length_scale` and `lambda`).
+    pub metric: Option<String>,
+    /// `uniform`, `quintic` or `septic`. Default `uniform`.
+    pub time_law: String,
+    /// `dopri5` or `rk4` ([`Integrator::named`]). Default `dopri5`.
+    pub integrator: String,
+    /// RK4 steps over the whole move. Default 2000.
+    pub rk4_steps: usize,
+    /// DOPRI5 relative and absolute tolerance. Default 1e-12.
+    pub integration_tolerance: f64,
+    /// Largest accepted endpoint error (rad). Default 1e-10.
+    pub tolerance: f64,
+    /// `auto`, `shooting` or `collocation`. Default `auto`.
+    pub method: String,
+    /// Default weight of a joint term, and the regularization of pose ends. Default
+    /// [`DEFAULT_LAMBDA`].
+    pub lambda: f64,
+    /// Length scale `L` of the pose metric (m). Default [`DEFAULT_LENGTH_SCALE`].
+    pub length_scale: f64,
+    /// With a pose end: solve every branch. Default `false`.
+    pub all_branches: bool,
+    /// With a pose end: accept a goal exactly on a singularity. Default `false`.
+    pub allow_singular_goal: bool,
+    /// Report joint-limit violations along the path instead of failing. Default `false`.
+    pub allow_limit_violations: bool,
+}
+
+impl Default for NamedOptions {
+    fn default() -> Self {
+        NamedOptions {
+            duration: 5.0,
+            rate: 1000.0,
+            metric: None,
+            time_law: "uniform".to_string(),
+            integrator: "dopri5".to_string(),
+            rk4_steps: 2000,
+            integration_tolerance: 1e-12,
+            tolerance: 1e-10,
+            method: "auto".to_string(),
+            lambda: DEFAULT_LAMBDA,
+            length_scale: DEFAULT_LENGTH_SCALE,
+            all_branches: false,
+            allow_singular_goal: false,
+            allow_limit_violations: false,
+        }
+    }
+}
+
+impl NamedOptions {
+    /// The [`PlanOptions`] of moves of `robot`. Errors: a number out of range
+    /// ([`Error::InvalidParameter`] naming it), an unknown name ([`Error::UnknownName`]), a
+    /// metric text that does not parse ([`Error::Metric`]).
+    pub fn plan_options(&self, robot: &Robot) -> Result<PlanOptions, Error> {
+        Error::require_positive("duration", "positive and finite (s)", self.duration)?;
+        Error::require_positive("rate", "positive and finite (Hz)", self.rate)?;
+        Error::require_positive("lambda", "positive and finite", self.lambda)?;
+        Error::require_positive("length_scale", "positive and finite (m)", self.length_scale)?;
+        Error::require_positive("tolerance", "positive and finite (rad)", self.tolerance)?;
+        Error::require_positive(
+            "integration_tolerance",
+            "positive and finite",
+            self.integration_tolerance,
+        )?;
+        let metric = match &self.metric {
+            Some(text) => parse_metric(text, robot.dof(), self.length_scale, self.lambda)?,
+            None => pose_metric_for(robot, self.length_scale, self.lambda),
+        };
+        let options = PlanOptions {
+            metric: Some(metric),
+            duration: self.duration,
+            rate: self.rate,
+            time_law: self.time_law.parse()?,
+            integrator: Integrator::named(
+                &self.integrator,
+                self.rk4_steps,
+                self.integration_tolerance,
+            )?,
+            tolerance: self.tolerance,
+            method: self.method.parse()?,
+            pose_end: PoseEndOptions {
+                regularization: Some(self.lambda),
+                all_branches: self.all_branches,
+                allow_singular_goal: self.allow_singular_goal,
+            },
+            limits: if self.allow_limit_violations {
+                LimitPolicy::Report
+            } else {
+                LimitPolicy::Enforce
+            },
+        };
+        options.validate()?;
+        Ok(options)
+    }
+}
