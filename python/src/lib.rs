@@ -22,5 +22,6 @@ fn _geotraj(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<plan::Plan>()?;
     m.add_function(wrap_pyfunction!(batch::plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(robot::builtin_robots, m)?)?;
+    m.add_function(wrap_pyfunction!(plan::_plan_from_state, m)?)?;
     Ok(())
 }

@@ -55,7 +55,7 @@ pub fn named_options(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<NamedOption
             "allow_limit_violations" => o.allow_limit_violations = typed(&name, &value, flag)?,
             other => {
                 return Err(PyTypeError::new_err(format!(
-                    "unexpected keyword argument {other:?}; the plan options are {OPTION_NAMES}"
+                    "unexpected keyword argument '{other}'; the plan options are {OPTION_NAMES}"
                 )))
             }
         }

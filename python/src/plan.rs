@@ -4,8 +4,9 @@ use crate::arrays::{array1, array2, array3};
 use geotraj::planner::{Plan as LibraryPlan, PlanSummary};
 use geotraj::Robot as LibraryRobot;
 use numpy::{PyArray1, PyArray2, PyArray3};
+use pyo3::exceptions::{PyKeyError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
 
 /// A planned move in flat row-major buffers, made on the thread that planned it (no GIL
 /// needed), turned into numpy arrays by [`PlanData::into_python`] (without copying them).
@@ -214,6 +215,30 @@ impl Plan {
         self.samples
     }
 
+    /// Pickling (for multiprocessing and Ray): the arrays, names and report.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let p = slf.get();
+        let state = PyDict::new(py);
+        state.set_item("t", &p.t)?;
+        state.set_item("q", &p.q)?;
+        state.set_item("dq", &p.dq)?;
+        state.set_item("ddq", &p.ddq)?;
+        state.set_item("dddq", &p.dddq)?;
+        state.set_item("tool_position", &p.tool_position)?;
+        state.set_item("tool_rotation", &p.tool_rotation)?;
+        state.set_item("start", &p.start)?;
+        state.set_item("goal", &p.goal)?;
+        state.set_item("joint_names", &p.joint_names)?;
+        state.set_item("report", &p.report)?;
+        state.set_item("duration", p.duration)?;
+        let rebuild = py.import("geotraj._geotraj")?.getattr("_plan_from_state")?;
+        PyTuple::new(
+            py,
+            [rebuild.into_any(), PyTuple::new(py, [state])?.into_any()],
+        )
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Plan({} samples over {} s, {} joints)",
@@ -222,4 +247,36 @@ impl Plan {
             self.joint_names.len()
         )
     }
+}
+
+/// A plan from the state `Plan.__reduce__` gives (unpickling).
+#[pyfunction]
+pub fn _plan_from_state(state: &Bound<'_, PyDict>) -> PyResult<Plan> {
+    fn item<'py, T: for<'a> FromPyObject<'a, 'py>>(
+        state: &Bound<'py, PyDict>,
+        key: &str,
+    ) -> PyResult<T> {
+        state
+            .get_item(key)?
+            .ok_or_else(|| PyKeyError::new_err(key.to_string()))?
+            .extract()
+            .map_err(|_| PyTypeError::new_err(format!("plan state: {key} has the wrong type")))
+    }
+    let t: Py<PyArray1<f64>> = item(state, "t")?;
+    let samples = t.bind(state.py()).len()?;
+    Ok(Plan {
+        t,
+        q: item(state, "q")?,
+        dq: item(state, "dq")?,
+        ddq: item(state, "ddq")?,
+        dddq: item(state, "dddq")?,
+        tool_position: item(state, "tool_position")?,
+        tool_rotation: item(state, "tool_rotation")?,
+        start: item(state, "start")?,
+        goal: item(state, "goal")?,
+        joint_names: item(state, "joint_names")?,
+        report: item(state, "report")?,
+        duration: item(state, "duration")?,
+        samples,
+    })
 }

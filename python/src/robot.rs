@@ -66,6 +66,15 @@ impl Robot {
         vector_of(name, value, self.inner.dof(), &what)
     }
 
+    /// A joint vector argument with finite values (no limits checked).
+    fn finite_joints(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+        let v = self.joints(name, value)?;
+        self.inner
+            .check_joint_values(name, &v)
+            .map_err(library_error)?;
+        Ok(v)
+    }
+
     fn plan_between(
         &self,
         py: Python<'_>,
@@ -268,7 +277,7 @@ impl Robot {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let q = self.joints("q", q)?;
+        let q = self.finite_joints("q", q)?;
         let m = mass_matrix(&self.inner, &q).map_err(library_error)?;
         let n = self.inner.dof();
         let values = (0..n).flat_map(|i| m.row(i).to_vec()).collect();
@@ -286,9 +295,9 @@ impl Robot {
         qdd: &Bound<'py, PyAny>,
         gravity: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let q = self.joints("q", q)?;
-        let qd = self.joints("qd", qd)?;
-        let qdd = self.joints("qdd", qdd)?;
+        let q = self.finite_joints("q", q)?;
+        let qd = self.finite_joints("qd", qd)?;
+        let qdd = self.finite_joints("qdd", qdd)?;
         let g = match gravity {
             Some(g) => Vector3::from_column_slice(&vector_of("gravity", g, 3, "m/s^2")?),
             None => Vector3::new(0.0, 0.0, -GRAVITY),

@@ -78,6 +78,16 @@ pub enum CliError {
         /// Which inputs are too large, with their magnitudes.
         cause: String,
     },
+    /// Jobs of a batch failed (their errors are on their result lines).
+    #[error("{failed} of {jobs} jobs failed; their errors are in {out}")]
+    BatchFailed {
+        /// Jobs that failed.
+        failed: usize,
+        /// Jobs read.
+        jobs: usize,
+        /// The results file.
+        out: PathBuf,
+    },
     /// Writing a plot failed.
     #[error("plot: {0}")]
     Plot(String),

@@ -294,6 +294,22 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Plan many moves on every core: one JSON job per line in, one result line per job out
+    /// (in input order); see docs/cli.md.
+    Batch {
+        /// The jobs: one JSON object per line with robot, from, to or to_pose, and plan options
+        /// by their flag names (duration, rate, metric, time_law, ...).
+        jobs: PathBuf,
+        /// The results: one JSON object per job, in input order.
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (default: one per core).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Write each job's trajectory to DIR/job-NNNNNN.csv and its path to the result line.
+        #[arg(long, value_name = "DIR")]
+        samples: Option<PathBuf>,
+    },
     /// List the built-in robots.
     Robots,
 }
@@ -307,6 +323,29 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Paper { out } => print(&commands::paper::run(&out)?),
         Command::Robots => print(&commands::robots::run()),
+        Command::Batch {
+            jobs,
+            out,
+            threads,
+            samples,
+        } => {
+            let outcome = commands::batch::run(&jobs, &out, threads, samples.as_deref())?;
+            eprintln!(
+                "{} jobs, {} failed, {} robots loaded, {:.3} s ({:.0} jobs/s)",
+                outcome.jobs,
+                outcome.failed,
+                outcome.robots,
+                outcome.seconds,
+                outcome.jobs as f64 / outcome.seconds.max(1e-9)
+            );
+            if outcome.failed > 0 {
+                return Err(CliError::BatchFailed {
+                    failed: outcome.failed,
+                    jobs: outcome.jobs,
+                    out,
+                });
+            }
+        }
         Command::Dynamics {
             robot,
             q,
