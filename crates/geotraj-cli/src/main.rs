@@ -83,7 +83,7 @@ impl RobotArgs {
 }
 
 /// The default of `--max-solve-time` (s).
-const DEFAULT_MAX_SOLVE_TIME: f64 = 5.0;
+const DEFAULT_MAX_SOLVE_TIME: f64 = geotraj::planner::DEFAULT_MAX_SOLVE_TIME;
 
 #[derive(clap::Args)]
 struct BudgetArgs {

@@ -9,8 +9,8 @@
 //! that does not parse, a robot that does not load, a move that cannot be planned) gets its
 //! error on its result line and never stops the others. Each distinct robot is loaded once.
 
-use crate::commands::plan::write_file;
 use crate::error::CliError;
+use crate::output::atomic::write_atomically;
 use crate::output::trajectory_csv;
 use crate::planning::planning_error;
 use crate::robot_source::{load_robot, ChainSelection};
@@ -292,7 +292,7 @@ pub fn run(
                     let file = samples.map(|dir| dir.join(format!("job-{k:06}.csv")));
                     match file
                         .as_deref()
-                        .map(|f| write_file(f, &trajectory_csv(&plan.trajectory)))
+                        .map(|f| write_atomically(f, trajectory_csv(&plan.trajectory).as_bytes()))
                         .transpose()
                     {
                         Ok(_) => success_line(planner.robot(), &plan, file.as_deref()),
@@ -326,7 +326,7 @@ pub fn run(
         text.push_str(&Value::Object(ordered).to_string());
         text.push('\n');
     }
-    write_file(out, &text)?;
+    write_atomically(out, text.as_bytes())?;
     Ok(BatchOutcome {
         jobs: parsed.len(),
         failed,

@@ -12,7 +12,6 @@ use crate::error::CliError;
 use data::{method_data, robot_info, ReportData};
 use geotraj::planner::{LimitPolicy, Plan, Planner};
 use geotraj::Robot;
-use std::io::Write as _;
 use std::path::Path;
 
 pub use data::MethodInput;

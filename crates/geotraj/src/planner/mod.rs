@@ -35,7 +35,7 @@ pub use endpoint::Endpoint;
 pub use named::NamedOptions;
 pub use options::{
     default_metric, pose_metric_for, LimitPolicy, PlanOptions, PoseEndOptions, DEFAULT_LAMBDA,
-    DEFAULT_LENGTH_SCALE,
+    DEFAULT_LENGTH_SCALE, DEFAULT_MAX_SOLVE_TIME,
 };
 pub use plan::{BranchChoice, Plan};
 pub use summary::PlanSummary;

@@ -3,6 +3,7 @@
 
 use super::options::{
     LimitPolicy, PlanOptions, PoseEndOptions, DEFAULT_LAMBDA, DEFAULT_LENGTH_SCALE,
+    DEFAULT_MAX_SOLVE_TIME,
 };
 use crate::error::Error;
 use crate::geodesic::Integrator;
@@ -46,6 +47,9 @@ pub struct NamedOptions {
     pub allow_singular_goal: bool,
     /// Report joint-limit violations along the path instead of failing. Default `false`.
     pub allow_limit_violations: bool,
+    /// Work budget of the boundary-value solves (s, wall clock), as `--max-solve-time`.
+    /// Default [`DEFAULT_MAX_SOLVE_TIME`].
+    pub max_solve_time: f64,
 }
 
 impl Default for NamedOptions {
@@ -65,6 +69,7 @@ impl Default for NamedOptions {
             all_branches: false,
             allow_singular_goal: false,
             allow_limit_violations: false,
+            max_solve_time: DEFAULT_MAX_SOLVE_TIME,
         }
     }
 }
@@ -84,6 +89,19 @@ impl NamedOptions {
             "positive and finite",
             self.integration_tolerance,
         )?;
+        Error::require_positive(
+            "max_solve_time",
+            "positive and finite (s)",
+            self.max_solve_time,
+        )?;
+        let max_solve_time =
+            std::time::Duration::try_from_secs_f64(self.max_solve_time).map_err(|_| {
+                Error::InvalidParameter {
+                    name: "max_solve_time",
+                    requirement: "representable as a duration (s)",
+                    value: self.max_solve_time,
+                }
+            })?;
         let metric = match &self.metric {
             Some(text) => parse_metric(text, robot.dof(), self.length_scale, self.lambda)?,
             None => pose_metric_for(robot, self.length_scale, self.lambda),
@@ -110,6 +128,7 @@ impl NamedOptions {
             } else {
                 LimitPolicy::Enforce
             },
+            max_solve_time: Some(max_solve_time),
         };
         options.validate()?;
         Ok(options)

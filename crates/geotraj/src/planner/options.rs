@@ -20,6 +20,10 @@ pub const DEFAULT_LENGTH_SCALE: f64 = 1e-3;
 /// singularity like `1 / sqrt(lambda)`).
 pub const DEFAULT_LAMBDA: f64 = 1e-3;
 
+/// The work budget (s, wall clock) of a move's boundary-value solves that the command line and
+/// [`super::NamedOptions`] use when none is given ([`PlanOptions::max_solve_time`]).
+pub const DEFAULT_MAX_SOLVE_TIME: f64 = 5.0;
+
 /// The metric a move is planned in when none is given: the paper's pose metric with
 /// [`DEFAULT_LENGTH_SCALE`], or, for an arm with more than 6 joints (where the pose metric has
 /// rank 6 < n and the geodesic equation is singular), `pose + DEFAULT_LAMBDA * joint`.
@@ -102,7 +106,7 @@ pub struct PlanOptions {
     /// The work budget of one [`crate::planner::Planner::plan`]: the wall-clock time its
     /// boundary-value solves (every branch of a pose end included) may take before it ends
     /// with [`Error::SolveTimeExceeded`]. `None` (the default): no time budget (every solver
-    /// still has its iteration caps). The command line's default is 5 s.
+    /// still has its iteration caps). The command line's default is [`DEFAULT_MAX_SOLVE_TIME`].
     pub max_solve_time: Option<Duration>,
 }
 
