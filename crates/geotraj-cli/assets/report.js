@@ -453,6 +453,8 @@
   $('method').addEventListener('change', () => setMethod(Number($('method').value)));
   document.addEventListener('keydown', (e) => {
     if (e.target && e.target.tagName === 'SELECT') return;
+    // A focused button is pressed by its own space key (its click toggles play).
+    if (e.target && e.target.tagName === 'BUTTON' && (e.code === 'Space' || e.key === ' ')) return;
     if (e.code === 'Space' || e.key === ' ') {
       e.preventDefault();
       setPlaying(!playing);

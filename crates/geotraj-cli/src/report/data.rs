@@ -321,4 +321,50 @@ mod tests {
         assert_eq!(kept_indices(300, 301).len(), 300);
         assert!(kept_indices(0, 10).is_empty());
     }
+
+    #[test]
+    fn a_failed_method_keeps_its_message_and_has_nothing_to_draw() {
+        let robot = geotraj::robot::builtin::ur5();
+        let m = method_data(
+            &robot,
+            3,
+            &MethodInput {
+                name: "cartesian line+IK",
+                trajectory: Err("no IK solution at t = 1.2 s".into()),
+            },
+        );
+        assert_eq!(m.error.as_deref(), Some("no IK solution at t = 1.2 s"));
+        assert!(m.frames.is_empty() && m.charts.is_none());
+        assert_eq!(m.colour, "#d62728");
+    }
+
+    #[test]
+    fn a_frame_chains_base_joints_links_and_tool_at_the_fk_pose() {
+        let robot = geotraj::robot::builtin::ur5();
+        let planner = geotraj::planner::Planner::new(
+            &robot,
+            geotraj::planner::PlanOptions {
+                rate: 50.0,
+                duration: 1.0,
+                ..Default::default()
+            },
+        );
+        let from = [0.0, -1.2, 1.5, -1.8, -1.57, 0.0];
+        let to = [0.6, -1.0, 1.3, -1.9, -1.57, 0.3];
+        let plan = planner.plan(&from[..], &to[..]).unwrap();
+        let s = plan.trajectory.samples.last().unwrap();
+        let f = frame(&robot, s);
+        assert_eq!(f.points.len(), 2 + 2 * 6);
+        let fk = geotraj::kinematics::forward_kinematics(&robot, &to);
+        for k in 0..3 {
+            assert!((f.tool_p[k] - fk.translation.vector[k]).abs() < 1e-9);
+            for c in 0..3 {
+                assert!((f.tool_r[3 * k + c] - fk.rotation.matrix()[(k, c)]).abs() < 1e-6);
+            }
+        }
+        for a in &f.axes {
+            let norm = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            assert!((norm - 1.0).abs() < 1e-5, "{a:?}");
+        }
+    }
 }

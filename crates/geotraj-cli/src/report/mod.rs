@@ -160,7 +160,8 @@ fn limit_policy(planner: &Planner) -> String {
     .to_string()
 }
 
-/// Writes the report of one plan (`geotraj plan --report`).
+/// Writes the report of one plan (`geotraj plan --report`), with the first limit violation
+/// when limits are only reported.
 pub fn write_plan_report(
     path: &Path,
     planner: &Planner,
@@ -173,7 +174,10 @@ pub fn write_plan_report(
             title: format!("geotraj plan: {}", planner.robot().name()),
             robot: planner.robot(),
             metric: plan.metric.to_string(),
-            limits: limit_policy(planner),
+            limits: match &plan.limit_violation {
+                Some(e) => format!("{}; {e}", limit_policy(planner)),
+                None => limit_policy(planner),
+            },
             summary: summary.to_string(),
             methods: vec![MethodInput {
                 name: "geodesic",
