@@ -240,7 +240,8 @@ enum Command {
         #[command(flatten)]
         budget: BudgetArgs,
     },
-    /// Every inverse-kinematics solution of a tool pose, its branch and FK residual.
+    /// Every inverse-kinematics solution of a tool pose (once up to whole turns, with its 2 pi
+    /// equivalents), its branch and FK residual, in full precision.
     Ik {
         #[command(flatten)]
         robot: RobotArgs,
@@ -252,6 +253,11 @@ enum Command {
         /// Seed of the numerical solver (arms without a spherical wrist; default: zeros).
         #[arg(long, allow_hyphen_values = true)]
         seed: Option<String>,
+        /// Print JSON: {"solver", "solutions": [{"q", "label", "within_limits",
+        /// "outside_limits", "singularities", "position_residual", "angle_residual",
+        /// "turn_equivalents"}]} (rad, m; full precision).
+        #[arg(long)]
+        json: bool,
     },
     /// The geodesic beside joint-space linear, joint-space quintic and Cartesian line + IK.
     #[command(after_long_help = METRIC_GRAMMAR)]
@@ -358,6 +364,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             pose,
             pose_format,
             seed,
+            json,
         } => {
             let robot = robot.load()?;
             let pose = pose_arg::parse_pose("--pose", &pose, pose_format.format())?;
@@ -369,7 +376,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     .map(|j| 0.0f64.clamp(j.limits.lower, j.limits.upper))
                     .collect(),
             };
-            print(&commands::ik::run(&robot, &pose, &seed)?);
+            print(&commands::ik::run(&robot, &pose, &seed, json)?);
         }
         Command::Compare {
             robot,

@@ -390,3 +390,74 @@ fn bad_pose_inputs_fail_with_one_line_that_says_why() {
     ]);
     assert!(e.contains("joint 2 (j2)"), "{e}");
 }
+
+#[test]
+fn ik_prints_full_precision_json_and_each_solution_once_up_to_whole_turns() {
+    let q = [0.3, -1.2, 1.4, -1.7, -1.5, 0.4];
+    let q_text = q.map(|v| v.to_string()).join(",");
+    let (fk, _) = ok(&["fk", "--robot", "ur5", "--q", &q_text, "--json"]);
+    let fk: serde_json::Value = serde_json::from_str(&fk).unwrap();
+    let p: Vec<f64> = (0..3)
+        .map(|k| fk["position"][k].as_f64().unwrap())
+        .collect();
+    let r = |i: usize, j: usize| fk["rotation"][i][j].as_f64().unwrap();
+    let rotation = nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_fn(r));
+    let quat = nalgebra::UnitQuaternion::from_rotation_matrix(&rotation);
+    let pose = [p[0], p[1], p[2], quat.i, quat.j, quat.k, quat.w].map(|v| v.to_string());
+    let (json, _) = ok(&["ik", "--robot", "ur5", "--pose", &pose.join(","), "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["solver"], "numerical");
+    let solutions = v["solutions"].as_array().unwrap();
+    let as_q = |x: &serde_json::Value| -> Vec<f64> {
+        x.as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_f64().unwrap())
+            .collect()
+    };
+    let turn_apart = |a: &[f64], b: &[f64]| {
+        a.iter().zip(b).all(|(x, y)| {
+            let d = x - y;
+            (d - std::f64::consts::TAU * (d / std::f64::consts::TAU).round()).abs() < 1e-6
+        })
+    };
+    // No two listed solutions are a whole number of turns apart; each equivalent is.
+    for (i, a) in solutions.iter().enumerate() {
+        let qa = as_q(&a["q"]);
+        for b in &solutions[i + 1..] {
+            assert!(!turn_apart(&qa, &as_q(&b["q"])), "{json}");
+        }
+        for e in a["turn_equivalents"].as_array().unwrap() {
+            let qe = as_q(e);
+            assert!(turn_apart(&qa, &qe) && qa != qe, "{json}");
+        }
+        assert!(a["position_residual"].as_f64().unwrap() < 1e-8);
+    }
+    // The seed's solution is found, to full precision (more than 6 decimals).
+    let (text, _) = ok(&[
+        "ik",
+        "--robot",
+        "ur5",
+        "--pose",
+        &pose.join(","),
+        "--seed",
+        "0.25,-1.15,1.35,-1.65,-1.45,0.35",
+    ]);
+    let first = text.lines().find(|l| l.starts_with("1 ")).unwrap();
+    let found = numbers(first.split_whitespace().last().unwrap());
+    let error = found
+        .iter()
+        .zip(&q)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(error < 1e-9, "{first}");
+    assert!(
+        first
+            .split_whitespace()
+            .last()
+            .unwrap()
+            .split(',')
+            .any(|v| v.len() > 12),
+        "{first}"
+    );
+}

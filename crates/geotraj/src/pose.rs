@@ -40,11 +40,15 @@ pub fn pose_from_quaternion(
         &["x", "y", "z", "qx", "qy", "qz", "qw"],
         &[x, y, z, qx, qy, qz, qw],
     )?;
-    let q = Quaternion::new(qw, qx, qy, qz);
-    let n = q.norm();
-    if n == 0.0 {
+    // The norm of the quaternion divided by its largest component, which neither overflows
+    // nor underflows: `|q| = m |q / m|`, infinite only when the true norm exceeds f64's range
+    // (components near 1e308), and the direction `q / m / |q / m|` exact at any magnitude.
+    let m = [qx, qy, qz, qw].iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    if m == 0.0 {
         return Err(PoseError::ZeroQuaternion);
     }
+    let scaled = Quaternion::new(qw / m, qx / m, qy / m, qz / m);
+    let n = m * scaled.norm();
     if norm == QuaternionNorm::RequireUnit && (n - 1.0).abs() > QUATERNION_NORM_TOLERANCE {
         return Err(PoseError::NotUnitQuaternion {
             qx,
@@ -55,7 +59,7 @@ pub fn pose_from_quaternion(
             tolerance: QUATERNION_NORM_TOLERANCE,
         });
     }
-    let rotation = UnitQuaternion::from_quaternion(q).to_rotation_matrix();
+    let rotation = UnitQuaternion::from_quaternion(scaled).to_rotation_matrix();
     Ok(IsometryMatrix3::from_parts(
         Translation3::new(x, y, z),
         rotation,
@@ -111,6 +115,36 @@ mod tests {
         // The same orientation as roll-pitch-yaw (0, 0, pi/2).
         let rpy = pose_from_rpy([0.5, 0.0, 0.2], [0.0, 0.0, std::f64::consts::FRAC_PI_2]).unwrap();
         assert!((pose.rotation.matrix() - rpy.rotation.matrix()).abs().max() < 1e-15);
+    }
+
+    #[test]
+    fn normalises_quaternions_whose_norm_overflows_or_underflows() {
+        // |q| = 1.4e308 * sqrt(2) overflows f64; the direction is 90 deg about x.
+        for scale in [1.4e308, 1e-320] {
+            let pose = pose_from_quaternion(
+                [0.0; 3],
+                [scale, 0.0, 0.0, scale],
+                QuaternionNorm::Normalize,
+            )
+            .unwrap();
+            let expected = rot(Vector3::x(), std::f64::consts::FRAC_PI_2);
+            assert!(
+                (pose.rotation.matrix() - expected.matrix()).abs().max() < 1e-15,
+                "{scale}: {}",
+                pose.rotation.matrix()
+            );
+        }
+        // Without normalisation the norm is reported as it is: infinite.
+        let err = pose_from_quaternion(
+            [0.0; 3],
+            [1.4e308, 0.0, 0.0, 1.4e308],
+            QuaternionNorm::RequireUnit,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(err, PoseError::NotUnitQuaternion { norm, .. } if norm == f64::INFINITY),
+            "{err:?}"
+        );
     }
 
     #[test]

@@ -204,3 +204,23 @@ fn a_spent_budget_ends_the_solve_naming_the_attempt_and_the_failures_before_it()
     .unwrap();
     assert_eq!(plan.trajectory.samples.len(), 5001);
 }
+
+#[test]
+fn joints_with_limits_of_many_turns_list_the_nearest_turn_only() {
+    use geotraj::ik::{analytic_ik, AnalyticIkOptions, SphericalWristArm};
+    // Limits of +-1e6 rad (and +-1e20, where a step of one turn is below the rounding) used
+    // to list every equivalent: a product of 10^5 per joint.
+    for span in [1e6, 1e20] {
+        let robot = common::rs06l_with_limits([(-span, span); 6]);
+        let arm = SphericalWristArm::new(&robot, &AnalyticIkOptions::default()).unwrap();
+        let pose = geotraj::kinematics::forward_kinematics(&robot, &TABLE3_GOAL);
+        let result = at_once("turn equivalents", || analytic_ik(&arm, &pose)).unwrap();
+        assert_eq!(result.solutions.len(), 8, "{span}");
+        assert!(result.solutions.iter().all(|s| s.within_limits));
+    }
+    // Limits of +-2 pi still list every equivalent: 2 per joint on most joints.
+    let robot = common::rs06l_with_limits([(-6.2, 6.2); 6]);
+    let arm = SphericalWristArm::new(&robot, &AnalyticIkOptions::default()).unwrap();
+    let pose = geotraj::kinematics::forward_kinematics(&robot, &TABLE3_GOAL);
+    assert!(analytic_ik(&arm, &pose).unwrap().solutions.len() > 8);
+}

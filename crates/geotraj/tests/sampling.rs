@@ -82,9 +82,8 @@ fn errors(
 /// Bounds for DOPRI5 paths (measured worst: the Panda's regularized geodesic, qdd 5.7e-8 and
 /// qddd 5.7e-5 of their largest values; the paper's move 2.2e-9 and 4.5e-7).
 const DOPRI5_BOUNDS: [f64; 7] = [1e-11, 1e-10, 1e-7, 1e-4, 1e-11, 1e-10, 1e-7];
-/// Bounds for an RK4 path with 200 steps, whose own dense output (cubic Hermite) is the
-/// coarser of the two (measured 4.0e-10 rad in q, 5.5e-4 in qddd).
-const RK4_BOUNDS: [f64; 7] = [1e-9, 1e-8, 1e-5, 1e-3, 1e-8, 1e-8, 1e-5];
+/// A fixed-step (RK4) path is sampled by exact evaluation at every sample: no error at all.
+const RK4_BOUNDS: [f64; 7] = [0.0; 7];
 
 fn check(rel: [f64; 7], what: &str, bounds: [f64; 7]) {
     let names = [
@@ -215,5 +214,66 @@ fn a_duration_too_short_for_finite_derivatives_is_an_error_naming_the_duration()
             (traj.samples[0].qd[i] - v0[i]).abs() < 1e-9 * v0.max_abs(),
             "{i}"
         );
+    }
+}
+
+/// Largest `|qddd - D qdd|` over the interior samples relative to the peak `|qddd|`, with `D`
+/// the fourth-order central difference `(-f(t+2dt) + 8 f(t+dt) - 8 f(t-dt) + f(t-2dt)) / 12 dt`.
+fn jerk_inconsistency(traj: &geotraj::trajectory::Trajectory) -> f64 {
+    let s = &traj.samples;
+    let dt = s[1].t - s[0].t;
+    let peak = s.iter().map(|x| x.qddd.max_abs()).fold(0.0, f64::max);
+    let mut worst = 0.0_f64;
+    // The last interval may be shorter than dt: stop before it.
+    for i in 2..s.len() - 3 {
+        for j in 0..s[i].q.len() {
+            let d = (-s[i + 2].qdd[j] + 8.0 * s[i + 1].qdd[j] - 8.0 * s[i - 1].qdd[j]
+                + s[i - 2].qdd[j])
+                / (12.0 * dt);
+            worst = worst.max((d - s[i].qddd[j]).abs());
+        }
+    }
+    worst / peak
+}
+
+#[test]
+fn rk4_jerk_is_the_derivative_of_its_acceleration() {
+    // With Hermite pieces over every fixed step the jerk was off by up to 1e-4 of its peak
+    // (8e-5 on the paper's move at 2000 steps).
+    let rs = rs06l();
+    let ur5 = builtin_robot("ur5").unwrap();
+    let moves: [(&Robot, [f64; 6], [f64; 6]); 3] = [
+        (&rs, TABLE3_START, TABLE3_GOAL),
+        (
+            &ur5,
+            [0.6, -1.0, 1.1, -1.7, -1.5, 0.3],
+            [0.2, -1.4, 1.6, -1.2, -1.2, 0.9],
+        ),
+        (
+            &ur5,
+            [0.1, -1.6, 1.9, -0.4, 1.1, -0.7],
+            [0.9, -0.9, 1.0, -1.3, 1.6, 0.4],
+        ),
+    ];
+    for (robot, q0, q1) in moves {
+        for steps in [500, 2000] {
+            let options = BoundaryValueOptions {
+                integrator: Integrator::Rk4 { steps },
+                ..Default::default()
+            };
+            let metric = Metric::pose(1e-3);
+            let g = solve_geodesic(robot, &metric, &q0, &q1, &options).unwrap();
+            for law in [TimeLaw::Uniform, TimeLaw::Septic] {
+                let sampling = SamplingOptions {
+                    duration: 5.0,
+                    rate: 1000.0,
+                    time_law: law,
+                };
+                let traj =
+                    sample_trajectory(robot, &metric, &g, &sampling, &Guards::default()).unwrap();
+                let r = jerk_inconsistency(&traj);
+                assert!(r < 1e-6, "{} {steps} {law:?}: {r:e}", robot.name());
+            }
+        }
     }
 }

@@ -204,6 +204,17 @@ impl GeodesicPath {
         }
     }
 
+    /// True for the steps of a fixed-step integration (RK4): every step as long as the
+    /// first.
+    pub fn has_equal_steps(&self) -> bool {
+        match &self.form {
+            Form::Steps { steps, .. } => steps
+                .iter()
+                .all(|s| (s.h - steps[0].h).abs() <= 1e-12 * steps[0].h),
+            Form::Polynomial { .. } => false,
+        }
+    }
+
     /// Largest `|dq/ds|_inf` over [`GeodesicPath::grid`].
     pub fn peak_speed(&self) -> f64 {
         match &self.form {

@@ -390,15 +390,21 @@ impl AnalyticIkSolutions {
     }
 }
 
-/// The equivalents `q + 2 pi k` of `q` inside `limits`, appended to `out`; with `all` false only
-/// the one nearest `q`. Returns false when there is none.
+/// The most `2 pi` equivalents of one joint value that [`analytic_ik`] lists: a joint whose
+/// limits hold more (a span above `8 pi`) gets only the one nearest its value, so that a
+/// branch gives at most `4^6 = 4096` configurations however wide the limits.
+pub const MAX_TURN_EQUIVALENTS: usize = 4;
+
+/// The equivalents `q + 2 pi k` of `q` inside `limits`, appended to `out`; with `all` false, or
+/// more than [`MAX_TURN_EQUIVALENTS`] of them, only the one nearest `q`. Returns false when
+/// there is none.
 fn turn_equivalents(q: f64, limits: &JointLimits, all: bool, out: &mut Vec<f64>) -> bool {
     let k_lo = ((limits.lower - q) / TAU).ceil();
     let k_hi = ((limits.upper - q) / TAU).floor();
     if k_lo.partial_cmp(&k_hi).is_none_or(|o| o.is_gt()) {
         return false;
     }
-    if all && k_lo.is_finite() && k_hi.is_finite() {
+    if all && k_hi - k_lo < MAX_TURN_EQUIVALENTS as f64 {
         let mut k = k_lo;
         while k <= k_hi {
             let value = q + TAU * k;

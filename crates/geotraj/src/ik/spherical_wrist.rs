@@ -26,7 +26,8 @@ pub struct AnalyticIkOptions {
     /// singularity. Default 1e-9 rad.
     pub singular_angle: f64,
     /// List every `q + 2 pi k` inside the limits of each joint (default `true`); the list is
-    /// the product of the per-joint counts (64 per branch when all six joints span `4 pi`).
+    /// the product of the per-joint counts (64 per branch when all six joints span `4 pi`; a
+    /// joint with more than [`crate::ik::analytic::MAX_TURN_EQUIVALENTS`] lists the nearest).
     /// When `false`, each branch gives one configuration: per joint the equivalent nearest the
     /// principal value `(-pi, pi]` that is inside the limits.
     pub list_turn_equivalents: bool,

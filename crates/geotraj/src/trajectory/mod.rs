@@ -336,7 +336,9 @@ impl StepInterpolant {
 /// through `(q, dq/ds, d2q/ds2, d3q/ds3)` at both ends of its step, and the tool's velocity the
 /// quintic one through its velocity, acceleration and jerk (errors `O(h^8)` in `q` and `O(h^5)`
 /// in the jerk for a step of length `h`; `tests/sampling.rs` holds them against [`sample_at`]).
-/// Position and rotation are forward kinematics of the interpolated `q`.
+/// Position and rotation are forward kinematics of the interpolated `q`. A fixed-step (RK4)
+/// path is evaluated exactly at every sample instead, as by [`sample_at`], so that its jerk
+/// is the derivative of its acceleration (to about 1e-9 of the peak jerk).
 pub fn sample_trajectory(
     robot: &Robot,
     metric: &Metric,
@@ -346,6 +348,22 @@ pub fn sample_trajectory(
 ) -> Result<Trajectory, Error> {
     options.validate()?;
     let n = robot.dof();
+    if geodesic.path.has_equal_steps() {
+        // A fixed step leaves a local error O(h^5) in its end state, which the exact
+        // derivatives there do not share: Hermite pieces between such nodes carry a jerk error
+        // O(h^5 / h^3) that no step count removes (up to 1e-4 of the peak jerk). Every sample
+        // is evaluated exactly instead, on the integrator's own dense output.
+        let samples = options
+            .times()
+            .into_iter()
+            .map(|t| sample_at(robot, metric, geodesic, options, guards, t))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(Trajectory {
+            joint_names: robot.joint_names(),
+            duration: options.duration,
+            samples,
+        });
+    }
     // The nodes are the integrator's own points: there (q, v) carry the integration's full
     // accuracy (the dense output in between is less accurate, and differentiating it would
     // amplify that). A collocation polynomial is exact everywhere; its nodes are refined.
