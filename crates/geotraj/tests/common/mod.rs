@@ -85,3 +85,4 @@ pub fn rs06l_with_limits(limits: [(f64, f64); 6]) -> Robot {
     }
     Robot::new(spec).expect("valid limits")
 }
+pub mod random_cases;
