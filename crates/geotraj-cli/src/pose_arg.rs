@@ -3,8 +3,8 @@
 //! (m and rad, `R = Rz(yaw) Ry(pitch) Rx(roll)`).
 
 use crate::error::CliError;
-use crate::values::parse_list;
-use geotraj::pose::{pose_from_quaternion, pose_from_rpy, PoseError, QuaternionNorm};
+use geotraj::pose::{PoseError, QuaternionNorm};
+use geotraj::text::PoseTextError;
 use nalgebra::IsometryMatrix3;
 
 /// How pose arguments are read.
@@ -16,49 +16,24 @@ pub struct PoseFormat {
     pub normalize: bool,
 }
 
-/// Parses the pose given to `flag`.
+/// Parses the pose given to `flag` ([`geotraj::text::parse_pose`]), with the flag that fixes
+/// a near miss in the message.
 pub fn parse_pose(
     flag: &str,
     text: &str,
     format: PoseFormat,
 ) -> Result<IsometryMatrix3<f64>, CliError> {
-    let v = parse_list(flag, text)?;
-    let pose = if format.rpy {
-        if v.len() != 6 {
-            return Err(CliError::argument(
-                flag,
-                format!(
-                    "expected 6 values x,y,z,roll,pitch,yaw (m, rad) with --rpy, got {}",
-                    v.len()
-                ),
-            ));
-        }
-        pose_from_rpy([v[0], v[1], v[2]], [v[3], v[4], v[5]])
+    let norm = if format.normalize {
+        QuaternionNorm::Normalize
     } else {
-        if v.len() != 7 {
-            let hint = if v.len() == 6 {
-                "; for x,y,z,roll,pitch,yaw pass --rpy"
-            } else {
-                ""
-            };
-            return Err(CliError::argument(
-                flag,
-                format!(
-                    "expected 7 values x,y,z,qx,qy,qz,qw (m, unit quaternion), got {}{hint}",
-                    v.len()
-                ),
-            ));
-        }
-        let norm = if format.normalize {
-            QuaternionNorm::Normalize
-        } else {
-            QuaternionNorm::RequireUnit
-        };
-        pose_from_quaternion([v[0], v[1], v[2]], [v[3], v[4], v[5], v[6]], norm)
+        QuaternionNorm::RequireUnit
     };
-    pose.map_err(|e| {
+    geotraj::text::parse_pose(text, format.rpy, norm).map_err(|e| {
         let hint = match e {
-            PoseError::NotUnitQuaternion { .. } => " (pass --normalize to normalise it)",
+            PoseTextError::Pose(PoseError::NotUnitQuaternion { .. }) => {
+                " (pass --normalize to normalise it)"
+            }
+            PoseTextError::Count { rpy: false, got: 6 } => "; for x,y,z,roll,pitch,yaw pass --rpy",
             _ => "",
         };
         CliError::argument(flag, format!("{e}{hint}"))

@@ -2,29 +2,9 @@
 
 use crate::error::CliError;
 
-/// A comma-separated list of finite numbers, `deg` converting degrees to radians.
+/// A comma-separated list of finite numbers ([`geotraj::text::parse_values`]).
 pub fn parse_list(flag: &str, text: &str) -> Result<Vec<f64>, CliError> {
-    let trimmed = text.trim();
-    if trimmed.is_empty() {
-        return Err(CliError::argument(flag, "empty list of values"));
-    }
-    trimmed
-        .split(',')
-        .enumerate()
-        .map(|(i, item)| {
-            let item = item.trim();
-            let v: f64 = item.parse().map_err(|_| {
-                CliError::argument(flag, format!("value {} {item:?} is not a number", i + 1))
-            })?;
-            if !v.is_finite() {
-                return Err(CliError::argument(
-                    flag,
-                    format!("value {} is {v}; values must be finite", i + 1),
-                ));
-            }
-            Ok(v)
-        })
-        .collect()
+    geotraj::text::parse_values(text).map_err(|e| CliError::argument(flag, e.to_string()))
 }
 
 /// A joint list in radians (or degrees with `deg`).

@@ -18,7 +18,8 @@
 //!   acceleration and jerk, singularity measures.
 //! - [`dynamics`]: `M(q)`, `C(q, qd) qd`, `g(q)` and inverse dynamics (Featherstone).
 //! - [`ik`]: every analytic inverse-kinematics solution of a spherical-wrist arm, and a
-//!   numerical solver for any chain; [`pose`] reads poses as quaternions or roll-pitch-yaw.
+//!   numerical solver for any chain; [`pose`] reads poses as quaternions or roll-pitch-yaw,
+//!   [`text`] numbers and poses typed as text.
 //!
 //! ## The geodesic
 //! - [`metric`]: the pose, joint and kinetic-energy metrics and their sums (`G`, `b`,
@@ -52,6 +53,7 @@ pub mod paper;
 pub mod planner;
 pub mod pose;
 pub mod robot;
+pub mod text;
 pub mod time_law;
 pub mod trajectory;
 

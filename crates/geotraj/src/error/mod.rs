@@ -3,10 +3,12 @@
 mod attempt;
 pub(crate) mod ik;
 mod pose;
+mod text;
 
 pub use attempt::{Attempt, AttemptFailure};
 pub use ik::{IkError, LimitViolation, ReachSide};
 pub use pose::PoseError;
+pub use text::{PoseTextError, ValuesError};
 
 use crate::branch::{Branch, Singularities, SingularityKind};
 use thiserror::Error;
