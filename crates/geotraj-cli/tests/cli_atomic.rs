@@ -121,7 +121,7 @@ fn sigterm_and_sigint_mid_write_keep_the_previous_file_and_remove_the_temporary(
         let dir = temp_dir(&format!("signal{signal}"));
         let target = dir.join("move.csv");
         let mut caught = 0;
-        for _ in 0..5 {
+        for _ in 0..10 {
             let (status, mid_write) = kill_mid_write(&dir, &target, signal);
             if mid_write {
                 caught += 1;
@@ -147,7 +147,7 @@ fn sigkill_mid_write_keeps_the_previous_file() {
     let dir = temp_dir("sigkill");
     let target = dir.join("move.csv");
     let mut caught = false;
-    for _ in 0..5 {
+    for _ in 0..10 {
         let (status, mid_write) = kill_mid_write(&dir, &target, "-KILL");
         if mid_write {
             assert_eq!(status.code(), None, "{status:?}");
