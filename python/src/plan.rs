@@ -89,6 +89,8 @@ impl PlanData {
         report.set_item("peak_jerk", s.peak_jerk)?;
         report.set_item("solved_by", s.solved_by)?;
         report.set_item("iterations", s.iterations)?;
+        report.set_item("steps", s.steps)?;
+        report.set_item("evaluations", s.evaluations)?;
         report.set_item("residual", self.residual)?;
         report.set_item("solve_time_s", s.solve_time)?;
         report.set_item("sample_time_s", s.sample_time)?;
@@ -203,7 +205,7 @@ impl Plan {
 
     /// The summary: length, speed_spread, joint_line_length, endpoint_error, line_deviation,
     /// line_tracking, orientation_error, peak_speed, peak_acceleration, peak_jerk, solved_by,
-    /// iterations, residual, solve_time_s, sample_time_s, samples, metric, limit_violation
+    /// iterations, steps, evaluations, residual, solve_time_s, sample_time_s, samples, metric, limit_violation
     /// (the message, or None).
     #[getter]
     fn report(&self, py: Python<'_>) -> Py<PyDict> {

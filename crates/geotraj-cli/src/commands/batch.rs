@@ -189,6 +189,7 @@ fn success_line(robot: &Robot, plan: &Plan, samples: Option<&Path>) -> Map<Strin
     line.insert("peak_jerk".into(), json!(s.peak_jerk));
     line.insert("solved_by".into(), json!(s.solved_by));
     line.insert("iterations".into(), json!(s.iterations));
+    line.insert("evaluations".into(), json!(s.evaluations));
     line.insert("solve_time_s".into(), json!(s.solve_time));
     line.insert("samples".into(), json!(s.samples));
     line.insert("goal".into(), json!(plan.goal().to_vec()));

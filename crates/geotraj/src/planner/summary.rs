@@ -35,6 +35,11 @@ pub struct PlanSummary {
     pub solved_by: &'static str,
     /// Newton or collocation iterations.
     pub iterations: usize,
+    /// Integrator steps (shooting) or the polynomial degree (collocation).
+    pub steps: usize,
+    /// Evaluations of the geodesic equation's right-hand side (shooting) or of the
+    /// collocation residual.
+    pub evaluations: usize,
     /// Wall time of the boundary-value solve (s).
     pub solve_time: f64,
     /// Wall time of the sampling (s).
@@ -78,6 +83,8 @@ impl PlanSummary {
                 SolvedBy::Collocation { .. } => "collocation",
             },
             iterations: report.iterations,
+            steps: report.steps,
+            evaluations: report.evaluations,
             solve_time: plan.solve_time.as_secs_f64(),
             sample_time: plan.sample_time.as_secs_f64(),
             samples: trajectory.samples.len(),
