@@ -6,6 +6,7 @@ mod branch_table;
 mod commands;
 mod error;
 mod figures;
+mod limit_args;
 mod output;
 mod planning;
 mod plot;
@@ -20,6 +21,8 @@ use geotraj::planner::{
     pose_metric_for, Endpoint, LimitPolicy, PlanOptions, Planner, PoseEndOptions, DEFAULT_LAMBDA,
     DEFAULT_LENGTH_SCALE,
 };
+use geotraj::time_law::TimeLaw;
+use limit_args::LimitArgs;
 use planning::{integrator_named, method_named, time_law_named};
 use robot_source::{load_robot, ChainSelection};
 use std::io::Write;
@@ -161,9 +164,10 @@ enum Command {
         /// Joint values are in degrees.
         #[arg(long)]
         deg: bool,
-        /// Duration of the move (s).
-        #[arg(long, default_value_t = 5.0, allow_hyphen_values = true)]
-        duration: f64,
+        /// Duration of the move (s) [default: 5]; with --time-law optimal the duration is the
+        /// result, and giving it is an error.
+        #[arg(long, allow_hyphen_values = true)]
+        duration: Option<f64>,
         /// Sample rate (Hz).
         #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
         rate: f64,
@@ -200,9 +204,12 @@ enum Command {
         /// Length scale L of the pose metric (m): positions count in units of L.
         #[arg(long, default_value_t = DEFAULT_LENGTH_SCALE)]
         length_scale: f64,
-        /// Time law: uniform (the geodesic's constant speed), quintic or septic (rest to rest).
+        /// Time law: uniform (the geodesic's constant speed), quintic or septic (rest to rest),
+        /// or optimal (the fastest rest-to-rest law under the limits below and the robot's).
         #[arg(long, default_value = "uniform")]
         time_law: String,
+        #[command(flatten)]
+        limits: LimitArgs,
         /// Output file: CSV, or JSON (ROS JointTrajectory fields) when it ends in .json.
         /// Without it the CSV goes to stdout and the summary to stderr.
         #[arg(long)]
@@ -240,9 +247,16 @@ enum Command {
         to_pose: Option<String>,
         #[command(flatten)]
         pose_format: PoseFormatArgs,
-        /// Duration of the move (s).
+        /// Duration of the move (s); required unless --time-law optimal, which makes the
+        /// duration each method's result.
         #[arg(long, allow_hyphen_values = true)]
-        duration: f64,
+        duration: Option<f64>,
+        /// Time law: uniform (every method over --duration) or optimal (each method that
+        /// follows a path time-optimally under the limits below and the robot's).
+        #[arg(long, default_value = "uniform")]
+        time_law: String,
+        #[command(flatten)]
+        limits: LimitArgs,
         /// Sample rate (Hz).
         #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
         rate: f64,
@@ -347,6 +361,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
             to_pose,
             pose_format,
             duration,
+            time_law,
+            limits,
             rate,
             metric,
             lambda,
@@ -355,13 +371,20 @@ fn run(cli: Cli) -> Result<(), CliError> {
         } => {
             let robot = robot.load()?;
             let start = parse_joints("--from", &from, false)?;
+            let (time_law, duration, limits) =
+                time_law_and_limits(&time_law, duration, None, &limits, &robot)?;
+            if time_law == TimeLaw::Quintic || time_law == TimeLaw::Septic {
+                return Err(CliError::argument(
+                    "--time-law",
+                    "compare runs uniform or optimal (the joint quintic is one of its methods)",
+                ));
+            }
             let goal = endpoint(
                 ("--to", to.as_ref()),
                 ("--to-pose", to_pose.as_ref()),
                 false,
                 pose_format.format(),
             )?;
-            let duration = positive("--duration", duration)?;
             let rate = positive("--rate", rate)?;
             positive("--lambda", lambda)?;
             positive("--length-scale", length_scale)?;
@@ -370,11 +393,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 metric: Some(metric),
                 duration,
                 rate,
+                time_law,
                 pose_end: PoseEndOptions {
                     regularization: Some(lambda),
                     ..Default::default()
                 },
-                limits: LimitPolicy::Report,
+                limit_policy: LimitPolicy::Report,
+                limits,
                 ..Default::default()
             };
             let planner = Planner::new(&robot, options);
@@ -411,10 +436,14 @@ fn run(cli: Cli) -> Result<(), CliError> {
             lambda,
             length_scale,
             time_law,
+            limits,
             out,
             allow_limit_violations,
         } => {
             let robot = robot.load()?;
+            let time_law_name = time_law.clone();
+            let (time_law, duration, limits) =
+                time_law_and_limits(&time_law, duration, Some(5.0), &limits, &robot)?;
             let format = pose_format.format();
             let from = endpoint(
                 ("--from", from.as_ref()),
@@ -428,7 +457,6 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 deg,
                 format,
             )?;
-            let duration = positive("--duration", duration)?;
             let rate = positive("--rate", rate)?;
             positive("--lambda", lambda)?;
             positive("--length-scale", length_scale)?;
@@ -445,7 +473,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 metric: Some(metric),
                 duration,
                 rate,
-                time_law: time_law_named(&time_law)?,
+                time_law,
                 integrator: integrator_named(&integrator, rk4_steps, integration_tolerance)?,
                 tolerance,
                 method: method_named(&method)?,
@@ -454,14 +482,16 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     all_branches,
                     allow_singular_goal,
                 },
-                limits: if allow_limit_violations {
+                limit_policy: if allow_limit_violations {
                     LimitPolicy::Report
                 } else {
                     LimitPolicy::Enforce
                 },
+                limits,
+                ..Default::default()
             };
             let planner = Planner::new(&robot, options);
-            let result = commands::plan::run(&planner, from, to, &time_law, out.as_deref())?;
+            let result = commands::plan::run(&planner, from, to, &time_law_name, out.as_deref())?;
             for w in &result.warnings {
                 eprintln!("{w}");
             }
@@ -475,6 +505,47 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }
     }
     Ok(())
+}
+
+/// The time law, the duration and the limits of `--time-law`, `--duration` (with `default`
+/// when it may be left out) and the limit flags: `--duration` with `optimal`, or a limit flag
+/// without it, is an error that says so.
+fn time_law_and_limits(
+    name: &str,
+    duration: Option<f64>,
+    default: Option<f64>,
+    limits: &LimitArgs,
+    robot: &geotraj::Robot,
+) -> Result<(TimeLaw, f64, geotraj::Limits), CliError> {
+    let law = time_law_named(name)?;
+    if law == TimeLaw::Optimal {
+        if let Some(d) = duration {
+            return Err(CliError::argument(
+                "--duration",
+                format!(
+                    "--time-law optimal computes the duration (the shortest the limits allow); \
+                     leave out --duration {d}"
+                ),
+            ));
+        }
+        return Ok((law, PlanOptions::default().duration, limits.limits(robot)?));
+    }
+    if let Some(flag) = limits.first_given() {
+        return Err(CliError::argument(
+            flag,
+            format!("limits shape the time-optimal law only: add --time-law optimal ({name} runs over --duration)"),
+        ));
+    }
+    let duration = match (duration, default) {
+        (Some(d), _) | (None, Some(d)) => positive("--duration", d)?,
+        (None, None) => {
+            return Err(CliError::argument(
+                "--duration",
+                "give the duration of the move (s), or --time-law optimal",
+            ))
+        }
+    };
+    Ok((law, duration, geotraj::Limits::default()))
 }
 
 fn main() -> ExitCode {

@@ -53,9 +53,10 @@ pub fn time_law_named(name: &str) -> Result<TimeLaw, CliError> {
         "uniform" => Ok(TimeLaw::Uniform),
         "quintic" => Ok(TimeLaw::Quintic),
         "septic" => Ok(TimeLaw::Septic),
+        "optimal" => Ok(TimeLaw::Optimal),
         other => Err(CliError::argument(
             "--time-law",
-            format!("unknown time law {other:?}; use uniform, quintic or septic"),
+            format!("unknown time law {other:?}; use uniform, quintic, septic or optimal"),
         )),
     }
 }
@@ -64,10 +65,12 @@ pub fn time_law_named(name: &str) -> Result<TimeLaw, CliError> {
 /// metric on a redundant arm the flag that fixes it.
 pub fn planning_error(error: geotraj::Error, options: &PlanOptions) -> CliError {
     match error {
-        geotraj::Error::Singularity { s, .. } => CliError::Singularity {
-            t: options.time_law.time_at(s, options.duration),
-            source: error,
-        },
+        geotraj::Error::Singularity { s, .. } if options.time_law != TimeLaw::Optimal => {
+            CliError::Singularity {
+                t: options.time_law.time_at(s, options.duration),
+                source: error,
+            }
+        }
         geotraj::Error::RankDeficientMetric { .. } => CliError::Hinted {
             source: error,
             hint: "use --metric pose+joint (the default for robots with more than 6 joints)",

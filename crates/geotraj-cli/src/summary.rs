@@ -2,8 +2,9 @@
 
 use geotraj::geodesic::{joint_line_length, path_length, Geodesic, GuessUsed, SolvedBy};
 use geotraj::metric::{Metric, MetricTerm};
+use geotraj::time_optimal::Profile;
 use geotraj::trajectory::{cartesian_deviation, peak_joint_values, Trajectory};
-use geotraj::Robot;
+use geotraj::{LimitKind, Limits, Robot};
 use std::fmt::Write as _;
 use std::time::Duration;
 
@@ -25,6 +26,40 @@ pub struct PlanFacts<'a> {
     pub sample_time: Duration,
     /// Time law name.
     pub time_law: String,
+    /// With the optimal time law: its profile and the limits it ran under.
+    pub optimal: Option<(&'a Profile, Limits)>,
+}
+
+/// What a limit binds, for the summary: "velocity of JT2", "tool speed".
+pub fn binding_name(robot: &Robot, kind: LimitKind, joint: Option<usize>) -> String {
+    match joint {
+        Some(j) => format!("{kind} of {}", robot.joints()[j].name),
+        None => kind.to_string(),
+    }
+}
+
+/// The time-optimal law's lines: the limit binding on each phase.
+fn phase_lines(s: &mut String, robot: &Robot, profile: &Profile) {
+    for (k, p) in profile.phases().iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "{:<19} t {:.4}-{:.4} s, s {:.4}-{:.4}: {} limit binds",
+            if k == 0 { "phases" } else { "" },
+            p.t_start,
+            p.t_end,
+            p.s_start,
+            p.s_end,
+            binding_name(robot, p.kind, p.joint)
+        );
+    }
+}
+
+/// `" = 100.0 % of its velocity limit 1.5"` for a peak of joint `i` against `limit`.
+fn of_limit(value: f64, kind: LimitKind, limit: Option<f64>) -> String {
+    match limit {
+        Some(l) => format!(", {:.4} % of its {kind} limit {l}", 100.0 * value / l),
+        None => String::new(),
+    }
 }
 
 /// The summary lines.
@@ -68,11 +103,25 @@ pub fn plan_summary(f: &PlanFacts) -> String {
             );
         }
     }
-    let _ = writeln!(
-        s,
-        "time law            {}, T = {} s",
-        f.time_law, traj.duration
-    );
+    match &f.optimal {
+        Some((profile, _)) => {
+            let _ = writeln!(
+                s,
+                "time law            optimal, T = {} s (the shortest rest-to-rest motion the \
+                 limits allow; {} grid segments)",
+                traj.duration,
+                profile.u.len()
+            );
+            phase_lines(&mut s, f.robot, profile);
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "time law            {}, T = {} s",
+                f.time_law, traj.duration
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "endpoint error      {endpoint_error:.3e} rad (max over joints of |q(T) - goal|)"
@@ -113,21 +162,43 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         "orientation error   {:.3e} rad (largest angle from exp(s log(R1 R0^T)) R0)",
         dev.orientation
     );
+    let limits = f.optimal.as_ref().map(|(_, l)| l);
+    let limit = |kind: LimitKind, j: usize| match kind {
+        LimitKind::Velocity => limits.and_then(|l| l.velocity(j)),
+        _ => limits.and_then(|l| l.acceleration(j)),
+    };
     let _ = writeln!(
         s,
-        "peak joint speed    {:.6} rad/s ({} at t = {:.3} s)",
-        peaks.velocity.0, names[peaks.velocity.1], peaks.velocity.2
+        "peak joint speed    {:.6} rad/s ({} at t = {:.3} s{})",
+        peaks.velocity.0,
+        names[peaks.velocity.1],
+        peaks.velocity.2,
+        of_limit(
+            peaks.velocity.0,
+            LimitKind::Velocity,
+            limit(LimitKind::Velocity, peaks.velocity.1)
+        )
     );
     let _ = writeln!(
         s,
-        "peak joint accel    {:.6} rad/s^2 ({} at t = {:.3} s)",
-        peaks.acceleration.0, names[peaks.acceleration.1], peaks.acceleration.2
+        "peak joint accel    {:.6} rad/s^2 ({} at t = {:.3} s{})",
+        peaks.acceleration.0,
+        names[peaks.acceleration.1],
+        peaks.acceleration.2,
+        of_limit(
+            peaks.acceleration.0,
+            LimitKind::Acceleration,
+            limit(LimitKind::Acceleration, peaks.acceleration.1)
+        )
     );
     let _ = writeln!(
         s,
         "peak joint jerk     {:.6} rad/s^3 ({} at t = {:.3} s)",
         peaks.jerk.0, names[peaks.jerk.1], peaks.jerk.2
     );
+    if let Some(l) = limits {
+        peak_limit_lines(&mut s, f.robot, l, traj);
+    }
     match rep.method {
         SolvedBy::Shooting => {
             let _ = writeln!(s, "newton iterations   {} ({guess})", rep.iterations);
@@ -182,4 +253,67 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         f.sample_time.as_secs_f64() * 1e3
     );
     s
+}
+
+/// The peak of every limited quantity and the limit it reaches: per joint velocity,
+/// acceleration and torque (inverse dynamics of the samples, gravity `-9.81` m/s^2 along z),
+/// and the tool's speed, angular speed and per-axis acceleration.
+fn peak_limit_lines(s: &mut String, robot: &Robot, limits: &Limits, traj: &Trajectory) {
+    let gravity = nalgebra::Vector3::new(0.0, 0.0, -9.81);
+    let n = robot.dof();
+    let mut torque = vec![0.0f64; n];
+    let (mut speed, mut angular, mut accel) = (0.0f64, 0.0f64, 0.0f64);
+    for smp in &traj.samples {
+        if limits.has_torque() {
+            if let Ok(tau) =
+                geotraj::dynamics::inverse_dynamics(robot, &smp.q, &smp.qd, &smp.qdd, gravity)
+            {
+                for (t, v) in torque.iter_mut().zip(tau.iter()) {
+                    *t = t.max(v.abs());
+                }
+            }
+        }
+        speed = speed.max(smp.tool.velocity.linear.norm());
+        angular = angular.max(smp.tool.velocity.angular.norm());
+        accel = accel.max(smp.tool.acceleration.linear.amax());
+    }
+    for (j, t) in torque.iter().enumerate() {
+        if let Some(l) = limits.torque(j) {
+            let _ = writeln!(
+                s,
+                "peak torque         {t:.6} N m ({}{})",
+                robot.joints()[j].name,
+                of_limit(*t, LimitKind::Torque, Some(l))
+            );
+        }
+    }
+    for (name, value, kind, limit) in [
+        (
+            "peak tool speed ",
+            speed,
+            LimitKind::ToolSpeed,
+            limits.max_tool_speed,
+        ),
+        (
+            "peak tool ang spd",
+            angular,
+            LimitKind::ToolAngularSpeed,
+            limits.max_tool_angular_speed,
+        ),
+        (
+            "peak tool accel ",
+            accel,
+            LimitKind::ToolAcceleration,
+            limits.max_tool_acceleration,
+        ),
+    ] {
+        if limit.is_some() {
+            let _ = writeln!(
+                s,
+                "{name:<19} {value:.6} {}{}",
+                kind.unit(),
+                of_limit(value, kind, limit).replacen(", ", " (", 1) + ")"
+            );
+        }
+    }
 }

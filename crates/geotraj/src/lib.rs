@@ -46,6 +46,7 @@ pub mod geodesic;
 pub mod goal;
 pub mod ik;
 pub mod kinematics;
+pub mod limits;
 pub(crate) mod linalg;
 pub mod metric;
 pub mod paper;
@@ -53,9 +54,11 @@ pub mod planner;
 pub mod pose;
 pub mod robot;
 pub mod time_law;
+pub mod time_optimal;
 pub mod trajectory;
 
-pub use error::{Error, RobotError, UrdfError};
+pub use error::{Error, LimitsError, RobotError, UrdfError};
+pub use limits::{LimitKind, Limits};
 pub use linalg::{JointMatrix, JointVector, MAX_JOINTS};
 pub use robot::{Robot, RobotSpec};
 

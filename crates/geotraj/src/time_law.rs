@@ -18,6 +18,12 @@ pub enum TimeLaw {
     /// `s = 35 tau^4 - 84 tau^5 + 70 tau^6 - 20 tau^7`: rest to rest with zero velocity,
     /// acceleration and jerk at both ends.
     Septic,
+    /// The time-optimal rest-to-rest law under the planner's limits
+    /// ([`crate::planner::PlanOptions::limits`]): the duration is its result, not an input.
+    /// It has no closed form in `t / T`, so the planner computes it
+    /// ([`crate::time_optimal::time_optimal_trajectory`]) and [`crate::trajectory`]'s sampling
+    /// refuses it; [`TimeLaw::phase`] and [`TimeLaw::time_at`] treat it as `Uniform`.
+    Optimal,
 }
 
 /// `s` and its first three time derivatives at one instant.
@@ -44,7 +50,7 @@ impl TimeLaw {
         );
         // Polynomial in tau: coefficients c[k] of tau^k.
         let c: &[f64] = match self {
-            TimeLaw::Uniform => &[0.0, 1.0],
+            TimeLaw::Uniform | TimeLaw::Optimal => &[0.0, 1.0],
             TimeLaw::Quintic => &[0.0, 0.0, 0.0, 10.0, -15.0, 6.0],
             TimeLaw::Septic => &[0.0, 0.0, 0.0, 0.0, 35.0, -84.0, 70.0, -20.0],
         };
@@ -87,10 +93,10 @@ impl TimeLaw {
     }
 
     /// The largest `ds/dtau` over `[0, 1]` (1, 15/8, 35/16): how much faster than uniform the
-    /// law moves at its peak.
+    /// law moves at its peak (1 for `Optimal`, which has no fixed shape).
     pub fn peak_speed_factor(&self) -> f64 {
         match self {
-            TimeLaw::Uniform => 1.0,
+            TimeLaw::Uniform | TimeLaw::Optimal => 1.0,
             TimeLaw::Quintic => 15.0 / 8.0,
             TimeLaw::Septic => 35.0 / 16.0,
         }

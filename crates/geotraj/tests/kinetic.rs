@@ -306,6 +306,8 @@ fn inertials_of_a_standard_dh_robot_description_land_in_the_right_frames() {
         upper: None,
         velocity: None,
         effort: None,
+        acceleration: None,
+        jerk: None,
         inertial: Some(InertialDescription {
             mass,
             com: [lc - a, 0.0, 0.0],

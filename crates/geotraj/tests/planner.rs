@@ -173,7 +173,7 @@ fn limits_along_the_path_fail_the_plan_or_are_reported() {
     let reported = Planner::new(
         &robot,
         PlanOptions {
-            limits: LimitPolicy::Report,
+            limit_policy: LimitPolicy::Report,
             ..fast
         },
     )

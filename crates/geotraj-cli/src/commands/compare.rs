@@ -11,7 +11,8 @@ use geotraj::baselines::{
 };
 use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::Metric;
-use geotraj::planner::{Endpoint, Planner};
+use geotraj::planner::{Endpoint, PlanOptions, Planner};
+use geotraj::time_law::TimeLaw;
 use geotraj::trajectory::{cartesian_deviation, peak_joint_values, SamplingOptions, Trajectory};
 use geotraj::JointVector;
 use geotraj::Robot;
@@ -37,6 +38,8 @@ pub struct Comparison {
     pub goal: JointVector,
     /// Description of the metric lengths are measured in.
     pub metric: String,
+    /// Whether every method ran time-optimally under the same limits.
+    pub optimal: bool,
 }
 
 fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
@@ -49,6 +52,9 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
 /// by `planner` (for a pose goal it chooses the branch, and the joint-space methods go to that
 /// configuration), the baselines over the planner's duration and rate.
 pub fn compare(planner: &Planner, start: &[f64], goal: Endpoint) -> Result<Comparison, CliError> {
+    if planner.options().time_law == TimeLaw::Optimal {
+        return compare_optimal(planner, start, goal);
+    }
     let robot = planner.robot();
     let options = planner.options();
     let sampling = SamplingOptions::uniform(options.duration, options.rate);
@@ -102,6 +108,60 @@ pub fn compare(planner: &Planner, start: &[f64], goal: Endpoint) -> Result<Compa
         methods,
         goal,
         metric,
+        optimal: false,
+    })
+}
+
+/// [`compare`] with the time-optimal law: every method that follows a path runs it
+/// time-optimally under the planner's limits. The geodesic in the planner's metric; the joint
+/// line as the geodesic of the joint metric (the joint-space straight line; the joint quintic
+/// is the same path, so it has no row of its own); the Cartesian line as the geodesic of the
+/// pose metric (`L` 1 mm), which is the tool's straight line with uniformly turning orientation
+/// (docs/design.md section 4) solved by the geodesic solver instead of IK at every sample.
+fn compare_optimal(
+    planner: &Planner,
+    start: &[f64],
+    goal: Endpoint,
+) -> Result<Comparison, CliError> {
+    let robot = planner.robot();
+    let options = planner.options();
+    let start = robot.check_configuration("--from", start)?;
+    if let Endpoint::Joints(q1) = &goal {
+        robot.check_configuration("--to", q1)?;
+    }
+    let (plan, geodesic_time) = timed(|| planner.plan(&start[..], goal));
+    let plan = plan.map_err(|e| planning_error(e, options))?;
+    let goal = JointVector::from_slice(plan.goal()).expect("the robot's joint count");
+    let mut methods = vec![MethodRun {
+        name: "geodesic",
+        trajectory: Ok(plan.trajectory),
+        compute_time: geodesic_time,
+    }];
+    for (name, metric) in [
+        ("joint line", Metric::joint(robot.dof())),
+        ("cartesian line", Metric::pose(1e-3)),
+    ] {
+        let baseline = Planner::new(
+            robot,
+            PlanOptions {
+                metric: Some(metric),
+                ..options.clone()
+            },
+        );
+        let (run, t) = timed(|| baseline.plan(&start[..], &goal[..]));
+        methods.push(MethodRun {
+            name,
+            trajectory: run
+                .map(|p| p.trajectory)
+                .map_err(|e| planning_error(e, options)),
+            compute_time: t,
+        });
+    }
+    Ok(Comparison {
+        methods,
+        goal,
+        metric: planner.metric().to_string(),
+        optimal: true,
     })
 }
 
@@ -110,8 +170,9 @@ pub fn comparison_table(robot: &Robot, metric: &Metric, c: &Comparison) -> Strin
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "Comparison (same start, goal and duration; lengths in the {} metric; line = straight \
+        "Comparison (same start, goal and {}; lengths in the {} metric; line = straight \
          segment between the end poses, orientation vs SLERP)",
+        if c.optimal { "limits" } else { "duration" },
         c.metric
     );
     let _ = writeln!(
@@ -152,6 +213,18 @@ pub fn comparison_table(robot: &Robot, metric: &Metric, c: &Comparison) -> Strin
             }
             Err(e) => {
                 let _ = writeln!(s, "{:<18} failed after {ms:.3} ms: {e}", m.name);
+            }
+        }
+    }
+    if c.optimal {
+        let _ = writeln!(
+            s,
+            "time-optimal under the same limits (each method's path, the fastest rest-to-rest \
+             law along it):"
+        );
+        for m in &c.methods {
+            if let Ok(traj) = &m.trajectory {
+                let _ = writeln!(s, "  {:<16} T = {:.6} s", m.name, traj.duration);
             }
         }
     }
@@ -338,11 +411,15 @@ pub fn run(
 ) -> Result<String, CliError> {
     let c = compare(planner, start, goal)?;
     let (robot, options) = (planner.robot(), planner.options());
+    let duration = if c.optimal {
+        "time-optimal".to_string()
+    } else {
+        format!("T = {} s", options.duration)
+    };
     let mut report = format!(
-        "robot {} ({} joints), T = {} s, {} Hz, geodesic integrator {}\n",
+        "robot {} ({} joints), {duration}, {} Hz, geodesic integrator {}\n",
         robot.name(),
         robot.dof(),
-        options.duration,
         options.rate,
         describe_integrator(&options.integrator)
     );

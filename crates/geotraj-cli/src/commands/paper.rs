@@ -84,6 +84,7 @@ pub fn run(out_dir: &Path) -> Result<String, CliError> {
         solve_time: plan.solve_time,
         sample_time: plan.sample_time,
         time_law: "uniform".into(),
+        optimal: None,
     }));
     let csv = out_dir.join("trajectory.csv");
     write_file(&csv, &trajectory_csv(&plan.trajectory))?;
@@ -95,7 +96,7 @@ pub fn run(out_dir: &Path) -> Result<String, CliError> {
     let compare_planner = Planner::new(
         &robot,
         PlanOptions {
-            limits: LimitPolicy::Report,
+            limit_policy: LimitPolicy::Report,
             ..planner.options().clone()
         },
     );

@@ -65,6 +65,7 @@ pub fn run(
             solve_time: plan.solve_time,
             sample_time: plan.sample_time,
             time_law: time_law.to_string(),
+            optimal: plan.profile.as_ref().map(|p| (p, planner.limits())),
         });
     let stdout = match out {
         None => Some(trajectory_csv(&plan.trajectory)),

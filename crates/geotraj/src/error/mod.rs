@@ -2,10 +2,12 @@
 
 mod attempt;
 pub(crate) mod ik;
+mod limits;
 mod pose;
 
 pub use attempt::{Attempt, AttemptFailure};
 pub use ik::{IkError, LimitViolation, ReachSide};
+pub use limits::LimitsError;
 pub use pose::PoseError;
 
 use crate::branch::{Branch, Singularities, SingularityKind};
@@ -57,7 +59,7 @@ pub enum RobotError {
     BadLimit {
         /// The joint.
         joint: String,
-        /// "velocity" or "effort".
+        /// "velocity", "effort", "acceleration" or "jerk".
         what: &'static str,
         /// The limit given.
         value: f64,
@@ -462,6 +464,33 @@ pub enum Error {
     /// A goal pose that cannot be built from the numbers given (non-unit quaternion, NaN).
     #[error(transparent)]
     Pose(#[from] PoseError),
+    /// Limits that cannot be used (a bad value, a wrong length, a joint with neither an
+    /// acceleration nor a torque limit).
+    #[error(transparent)]
+    Limits(#[from] LimitsError),
+    /// No motion along the path meets the limits: at path parameter `s` the limit of `kind`
+    /// needs at least `value` even at the slowest admissible motion (for example the gravity
+    /// torque at rest above the torque limit).
+    #[error(
+        "the {kind} limit cannot be met at s = {s:.6} of the path: {name} needs {} even at \
+         the slowest motion there, above the limit {}",
+        readable(*value),
+        readable(*limit)
+    )]
+    InfeasibleLimits {
+        /// The limit that cannot be met.
+        kind: crate::limits::LimitKind,
+        /// The joint (1-based), for a per-joint limit.
+        joint: Option<usize>,
+        /// The joint's name, or "the tool".
+        name: String,
+        /// Path parameter in `[0, 1]`.
+        s: f64,
+        /// The smallest magnitude the limited quantity takes there.
+        value: f64,
+        /// The limit.
+        limit: f64,
+    },
     /// The goal pose is exactly on a singularity in some of its inverse-kinematics solutions:
     /// there the solution is not isolated (wrist: only `q4 +- q6` is fixed; shoulder: `q1` is
     /// free) or the pose metric is degenerate (elbow), so "the shortest branch" is not defined.

@@ -22,7 +22,9 @@
 //!   ([`crate::goal::solve_to_pose`]), retried in `metric + lambda * joint` where the metric
 //!   alone cannot reach a branch;
 //! - the boundary-value solve ([`crate::geodesic::solve_geodesic`]);
-//! - sampling at the rate and time law ([`crate::trajectory::sample_trajectory`]);
+//! - sampling at the rate and time law ([`crate::trajectory::sample_trajectory`]), or the
+//!   time-optimal law under [`PlanOptions::limits`] over the robot's own
+//!   ([`crate::time_optimal::time_optimal_trajectory`]);
 //! - the joint position and velocity limits along every sample ([`LimitPolicy`]).
 
 mod endpoint;
@@ -41,7 +43,9 @@ use crate::geodesic::{solve_geodesic, Geodesic, Guards};
 use crate::goal::{solve_to_pose, GoalOptions, PoseGoalPlan};
 use crate::metric::Metric;
 use crate::robot::Robot;
-use crate::trajectory::{check_limits, sample_trajectory};
+use crate::time_law::TimeLaw;
+use crate::time_optimal::time_optimal_trajectory;
+use crate::trajectory::{check_limits, check_position_limits, sample_trajectory};
 use nalgebra::IsometryMatrix3;
 use std::time::{Duration, Instant};
 
@@ -91,6 +95,9 @@ impl<'a> Planner<'a> {
     pub fn plan(&self, from: impl Into<Endpoint>, to: impl Into<Endpoint>) -> Result<Plan, Error> {
         self.options.validate()?;
         self.metric.validate(self.robot)?;
+        if self.options.time_law == TimeLaw::Optimal {
+            crate::time_optimal::check_limits_for_time_optimal(self.robot, &self.limits())?;
+        }
         match (from.into(), to.into()) {
             (Endpoint::Joints(a), Endpoint::Joints(b)) => {
                 let (geodesic, solve_time) = self.solve(&a, &b)?;
@@ -168,6 +175,11 @@ impl<'a> Planner<'a> {
         solve_to_pose(self.robot, &self.metric, q, pose, &options)
     }
 
+    /// The limits of the time-optimal law: the options' over the robot's.
+    pub fn limits(&self) -> crate::limits::Limits {
+        self.options.limits.or_robot(self.robot)
+    }
+
     /// Samples the geodesic and checks the limits along it.
     fn finish(
         &self,
@@ -177,15 +189,33 @@ impl<'a> Planner<'a> {
         solve_time: Duration,
     ) -> Result<Plan, Error> {
         let t0 = Instant::now();
-        let trajectory = sample_trajectory(
-            self.robot,
-            &metric,
-            &geodesic,
-            &self.options.sampling(),
-            &Guards::default(),
-        )?;
+        let (trajectory, profile) = if self.options.time_law == TimeLaw::Optimal {
+            let (profile, trajectory) = time_optimal_trajectory(
+                self.robot,
+                &metric,
+                &geodesic,
+                &self.limits(),
+                &self.options.time_optimal,
+                self.options.rate,
+            )?;
+            (trajectory, Some(profile))
+        } else {
+            let trajectory = sample_trajectory(
+                self.robot,
+                &metric,
+                &geodesic,
+                &self.options.sampling(),
+                &Guards::default(),
+            )?;
+            (trajectory, None)
+        };
         let sample_time = t0.elapsed();
-        let limit_violation = match (check_limits(self.robot, &trajectory), self.options.limits) {
+        let checked = if profile.is_some() {
+            check_position_limits(self.robot, &trajectory)
+        } else {
+            check_limits(self.robot, &trajectory)
+        };
+        let limit_violation = match (checked, self.options.limit_policy) {
             (Ok(()), _) => None,
             (Err(e), LimitPolicy::Enforce) => return Err(e),
             (Err(e), LimitPolicy::Report) => Some(e),
@@ -196,6 +226,7 @@ impl<'a> Planner<'a> {
             metric,
             branches,
             limit_violation,
+            profile,
             solve_time,
             sample_time,
         })

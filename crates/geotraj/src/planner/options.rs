@@ -3,9 +3,11 @@
 
 use crate::error::Error;
 use crate::geodesic::{BoundaryValueMethod, BoundaryValueOptions, CollocationOptions, Integrator};
+use crate::limits::Limits;
 use crate::metric::{JointMetric, Metric, MetricTerm};
 use crate::robot::Robot;
 use crate::time_law::TimeLaw;
+use crate::time_optimal::TimeOptimalOptions;
 use crate::trajectory::SamplingOptions;
 
 /// Default length scale `L` of the pose metric (m): positions count in millimetres, the paper's
@@ -82,7 +84,8 @@ pub enum LimitPolicy {
 pub struct PlanOptions {
     /// The metric; `None`: [`default_metric`] of the robot.
     pub metric: Option<Metric>,
-    /// Duration `T` of the move (s).
+    /// Duration `T` of the move (s); unused by [`TimeLaw::Optimal`], whose duration is its
+    /// result.
     pub duration: f64,
     /// Sample rate (Hz): samples at `k / rate` and at `T`.
     pub rate: f64,
@@ -96,8 +99,13 @@ pub struct PlanOptions {
     pub method: BoundaryValueMethod,
     /// Pose ends.
     pub pose_end: PoseEndOptions,
-    /// Joint limits along the path.
-    pub limits: LimitPolicy,
+    /// What a joint position (or robot velocity) limit crossed along the samples does.
+    pub limit_policy: LimitPolicy,
+    /// The limits of [`TimeLaw::Optimal`], over the robot's own where they give none
+    /// ([`Limits::or_robot`]). Default: none of their own, so the robot's.
+    pub limits: Limits,
+    /// How [`TimeLaw::Optimal`] is computed (grid, gravity, margin).
+    pub time_optimal: TimeOptimalOptions,
 }
 
 impl Default for PlanOptions {
@@ -111,7 +119,9 @@ impl Default for PlanOptions {
             tolerance: 1e-10,
             method: BoundaryValueMethod::Auto,
             pose_end: PoseEndOptions::default(),
-            limits: LimitPolicy::Enforce,
+            limit_policy: LimitPolicy::Enforce,
+            limits: Limits::default(),
+            time_optimal: TimeOptimalOptions::default(),
         }
     }
 }
@@ -149,7 +159,12 @@ impl PlanOptions {
 
     /// Checks every option that does not depend on the robot, naming the first bad one.
     pub fn validate(&self) -> Result<(), Error> {
-        self.sampling().validate()?;
+        if self.time_law == TimeLaw::Optimal {
+            Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
+            self.time_optimal.validate()?;
+        } else {
+            self.sampling().validate()?;
+        }
         self.integrator.validate()?;
         Error::require_positive(
             "boundary-value tolerance",

@@ -4,6 +4,7 @@ use crate::error::Error;
 use crate::geodesic::{Geodesic, SolveReport};
 use crate::goal::PoseGoalPlan;
 use crate::metric::Metric;
+use crate::time_optimal::Profile;
 use crate::trajectory::Trajectory;
 use std::time::Duration;
 
@@ -41,6 +42,9 @@ pub struct Plan {
     pub branches: Option<BranchChoice>,
     /// The first joint-limit violation along the samples, with [`super::LimitPolicy::Report`].
     pub limit_violation: Option<Error>,
+    /// With [`crate::time_law::TimeLaw::Optimal`]: the time-optimal profile the samples follow
+    /// (its duration, and the limit binding on each phase).
+    pub profile: Option<Profile>,
     /// Wall time of the boundary-value solve (all branches, for a pose end).
     pub solve_time: Duration,
     /// Wall time of the sampling.

@@ -142,6 +142,8 @@ fn revolute_row(
             upper: upper_deg * DEG,
             velocity: velocity_deg.map(|v| v * DEG),
             effort,
+            acceleration: None,
+            jerk: None,
         },
     }
 }
@@ -267,6 +269,8 @@ fn urdf_style_joint(
             upper: upper_deg * DEG,
             velocity: Some(velocity_deg * DEG),
             effort: None,
+            acceleration: None,
+            jerk: None,
         },
     }
 }
@@ -407,6 +411,8 @@ pub fn panda() -> Robot {
                     upper,
                     velocity: Some(velocity),
                     effort: Some(effort),
+                    acceleration: None,
+                    jerk: None,
                 },
             },
         )

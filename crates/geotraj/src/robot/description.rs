@@ -17,6 +17,9 @@
 //! lower = -180.0
 //! upper = 180.0
 //! velocity = 180.0            # optional, per second
+//! acceleration = 360.0        # optional, per second squared
+//! jerk = 3600.0               # optional, per second cubed
+//! effort = 100.0              # optional, N m (N for a prismatic joint)
 //!
 //! [tool]                      # optional: after the last DH frame
 //! xyz = [0.0, 0.0, 100.0]
@@ -137,6 +140,12 @@ pub struct DhJointDescription {
     /// Effort limit, N m or N (default: none).
     #[serde(default)]
     pub effort: Option<f64>,
+    /// Acceleration limit, per second squared (default: none).
+    #[serde(default)]
+    pub acceleration: Option<f64>,
+    /// Jerk limit, per second cubed (default: none).
+    #[serde(default)]
+    pub jerk: Option<f64>,
     /// Mass properties of the link this joint moves (default: none).
     #[serde(default)]
     pub inertial: Option<InertialDescription>,
@@ -199,6 +208,8 @@ impl RobotDescription {
                         upper: j.upper.map_or(f64::INFINITY, |v| v * unit),
                         velocity: j.velocity.map(|v| v * unit),
                         effort: j.effort,
+                        acceleration: j.acceleration.map(|v| v * unit),
+                        jerk: j.jerk.map(|v| v * unit),
                     },
                 }
             })

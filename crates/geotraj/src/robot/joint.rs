@@ -12,7 +12,8 @@ pub enum JointKind {
     Prismatic,
 }
 
-/// Limits of one joint, in SI units (rad, rad/s, N m for revolute; m, m/s, N for prismatic).
+/// Limits of one joint, in SI units (rad, rad/s, rad/s^2, rad/s^3, N m for revolute; m, m/s,
+/// m/s^2, m/s^3, N for prismatic).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct JointLimits {
     /// Lowest allowed position.
@@ -23,6 +24,11 @@ pub struct JointLimits {
     pub velocity: Option<f64>,
     /// Largest allowed effort `|tau|`, where known.
     pub effort: Option<f64>,
+    /// Largest allowed acceleration `|qdd|`, where known (URDF has none; a robot file may
+    /// give one).
+    pub acceleration: Option<f64>,
+    /// Largest allowed jerk `|qddd|`, where known.
+    pub jerk: Option<f64>,
 }
 
 impl JointLimits {
@@ -33,6 +39,8 @@ impl JointLimits {
             upper,
             velocity: None,
             effort: None,
+            acceleration: None,
+            jerk: None,
         }
     }
 

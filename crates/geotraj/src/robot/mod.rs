@@ -105,7 +105,12 @@ impl Robot {
                     upper: l.upper,
                 });
             }
-            for (what, value) in [("velocity", l.velocity), ("effort", l.effort)] {
+            for (what, value) in [
+                ("velocity", l.velocity),
+                ("effort", l.effort),
+                ("acceleration", l.acceleration),
+                ("jerk", l.jerk),
+            ] {
                 if let Some(v) = value {
                     if !(v > 0.0 && v.is_finite()) {
                         return Err(RobotError::BadLimit {

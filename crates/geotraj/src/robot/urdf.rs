@@ -543,12 +543,16 @@ impl UrdfTree {
                     upper: f64::INFINITY,
                     velocity: limit.and_then(|l| l.velocity),
                     effort: limit.and_then(|l| l.effort),
+                    acceleration: None,
+                    jerk: None,
                 },
                 (_, Some(l)) => JointLimits {
                     lower: l.lower,
                     upper: l.upper,
                     velocity: l.velocity,
                     effort: l.effort,
+                    acceleration: None,
+                    jerk: None,
                 },
                 (_, None) => {
                     return Err(UrdfError::MissingElement {

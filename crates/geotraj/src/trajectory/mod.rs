@@ -10,8 +10,8 @@ mod hermite;
 mod report;
 
 pub use report::{
-    cartesian_deviation, check_limits, peak_joint_values, rotation_angle, CartesianDeviation,
-    PeakValues,
+    cartesian_deviation, check_limits, check_position_limits, peak_joint_values, rotation_angle,
+    CartesianDeviation, PeakValues,
 };
 
 use crate::error::Error;
@@ -21,6 +21,7 @@ use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::metric::{geodesic_derivatives, Metric};
 use crate::robot::Robot;
 use crate::time_law::{check_duration, Phase, TimeLaw};
+
 use nalgebra::{Matrix3, Vector3};
 
 /// The tool frame at one sample (world frame, SI units).
@@ -91,6 +92,15 @@ impl SamplingOptions {
 
     /// Checks duration and rate, and that the sample count stays reasonable (at most 10^8).
     pub fn validate(&self) -> Result<(), Error> {
+        if self.time_law == TimeLaw::Optimal {
+            return Err(Error::InvalidParameter {
+                name: "time law optimal",
+                requirement: "computed from limits by the planner or \
+                              time_optimal::time_optimal_trajectory, not sampled at a given \
+                              duration (value: the duration given)",
+                value: self.duration,
+            });
+        }
         check_duration(self.duration)?;
         Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
         if self.duration * self.rate > 1e8 {
@@ -119,12 +129,12 @@ impl SamplingOptions {
 
 /// The geodesic and the tool at one path parameter, derivatives with respect to `s`.
 #[derive(Clone, Copy, Debug)]
-struct PathPoint {
-    q: JointVector,
-    v: JointVector,
-    a: JointVector,
-    j: JointVector,
-    tool: ToolMotion,
+pub(crate) struct PathPoint {
+    pub(crate) q: JointVector,
+    pub(crate) v: JointVector,
+    pub(crate) a: JointVector,
+    pub(crate) j: JointVector,
+    pub(crate) tool: ToolMotion,
 }
 
 /// The exact [`PathPoint`] at `s`: the dense path's `(q, v)`, then acceleration, jerk and tool
@@ -159,7 +169,7 @@ fn exact_point(
 /// `s1, s2, s3` the time derivatives of `s`: `qd = v s1`, `qdd = a s1^2 + v s2`,
 /// `qddd = j s1^3 + 3 a s1 s2 + v s3`, and the same for the tool's velocity, acceleration and
 /// jerk; position and rotation by forward kinematics.
-fn assemble(
+pub(crate) fn assemble(
     robot: &Robot,
     t: f64,
     duration: f64,
@@ -323,6 +333,50 @@ impl StepInterpolant {
     }
 }
 
+/// The path `s -> (q, dq/ds, d2q/ds2, d3q/ds3)` and the tool's motion along it, exact at the
+/// integrator's step boundaries and septic (joints) or quintic (tool) Hermite in between (see
+/// [`sample_trajectory`]): what sampling and the time-optimal law evaluate the path with.
+pub(crate) struct PathInterpolant {
+    n: usize,
+    steps: Vec<StepInterpolant>,
+}
+
+impl PathInterpolant {
+    /// The interpolant of `geodesic`, from exact points at its interpolation nodes.
+    pub(crate) fn new(
+        robot: &Robot,
+        metric: &Metric,
+        geodesic: &Geodesic,
+        guards: &Guards,
+    ) -> Result<PathInterpolant, Error> {
+        let n = robot.dof();
+        // The nodes are the integrator's own points: there (q, v) carry the integration's full
+        // accuracy (the dense output in between is less accurate, and differentiating it would
+        // amplify that). A collocation polynomial is exact everywhere; its nodes are refined.
+        let grid = geodesic.path.interpolation_nodes();
+        let nodes = grid
+            .iter()
+            .map(|&s| exact_point(robot, metric, geodesic, guards, s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let steps = grid
+            .windows(2)
+            .zip(nodes.windows(2))
+            .map(|(s, p)| StepInterpolant::new(n, s[0], s[1] - s[0], &p[0], &p[1]))
+            .collect();
+        Ok(PathInterpolant { n, steps })
+    }
+
+    /// The path point at `s`, clamped to `[0, 1]`.
+    pub(crate) fn point(&self, s: f64) -> PathPoint {
+        let s = s.clamp(0.0, 1.0);
+        let k = self
+            .steps
+            .partition_point(|st| st.s0 <= s)
+            .saturating_sub(1);
+        self.steps[k].point(self.n, s)
+    }
+}
+
 /// Samples `geodesic` over `[0, T]` at `options.rate`, with all derivatives.
 ///
 /// Acceleration, jerk and the tool's motion are evaluated exactly (as by [`sample_at`]) at the
@@ -339,32 +393,18 @@ pub fn sample_trajectory(
     guards: &Guards,
 ) -> Result<Trajectory, Error> {
     options.validate()?;
-    let n = robot.dof();
-    // The nodes are the integrator's own points: there (q, v) carry the integration's full
-    // accuracy (the dense output in between is less accurate, and differentiating it would
-    // amplify that). A collocation polynomial is exact everywhere; its nodes are refined.
-    let grid = geodesic.path.interpolation_nodes();
-    let nodes = grid
-        .iter()
-        .map(|&s| exact_point(robot, metric, geodesic, guards, s))
-        .collect::<Result<Vec<_>, _>>()?;
-    let steps: Vec<StepInterpolant> = grid
-        .windows(2)
-        .zip(nodes.windows(2))
-        .map(|(s, p)| StepInterpolant::new(n, s[0], s[1] - s[0], &p[0], &p[1]))
-        .collect();
+    let path = PathInterpolant::new(robot, metric, geodesic, guards)?;
     let times = options.times();
     let mut samples = Vec::with_capacity(times.len());
     for t in times {
         let phase = options.time_law.phase(t, options.duration);
         let s = phase.s.clamp(0.0, 1.0);
-        let k = steps.partition_point(|st| st.s0 <= s).saturating_sub(1);
         samples.push(assemble(
             robot,
             t,
             options.duration,
             &phase,
-            &steps[k].point(n, s),
+            &path.point(s),
             guards,
         )?);
     }

@@ -112,6 +112,16 @@ pub fn peak_joint_values(trajectory: &Trajectory) -> PeakValues {
 /// Checks every sample against the position and velocity limits; the first violation (in time)
 /// is an [`Error::LimitViolation`] naming the joint, the time and the value.
 pub fn check_limits(robot: &Robot, trajectory: &Trajectory) -> Result<(), Error> {
+    check_joint_limits(robot, trajectory, true)
+}
+
+/// Checks every sample against the position limits only (the time-optimal law checks its own
+/// velocity limits, which may override the robot's).
+pub fn check_position_limits(robot: &Robot, trajectory: &Trajectory) -> Result<(), Error> {
+    check_joint_limits(robot, trajectory, false)
+}
+
+fn check_joint_limits(robot: &Robot, trajectory: &Trajectory, velocity: bool) -> Result<(), Error> {
     for smp in &trajectory.samples {
         for (i, joint) in robot.joints().iter().enumerate() {
             let l = &joint.limits;
@@ -126,7 +136,7 @@ pub fn check_limits(robot: &Robot, trajectory: &Trajectory) -> Result<(), Error>
                     limit: bound,
                 });
             }
-            if let Some(vmax) = l.velocity {
+            if let Some(vmax) = l.velocity.filter(|_| velocity) {
                 if smp.qd[i].abs() > vmax {
                     return Err(Error::LimitViolation {
                         kind: "velocity",

@@ -1,0 +1,75 @@
+//! `cargo bench --bench time_optimal`: the time-optimal law of the paper's move (the RS06L
+//! from Table 3 at t = 0 to Table 3 at t = 5 s, pose metric with L = 1 mm) under joint
+//! velocity and acceleration limits, on the default grid and on half and twice its size; and
+//! the same law sampled at 1 kHz and checked against every limit.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions};
+use geotraj::metric::Metric;
+use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
+use geotraj::robot::builtin::rs06l;
+use geotraj::time_optimal::{time_optimal_profile, time_optimal_trajectory, TimeOptimalOptions};
+use geotraj::Limits;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let robot = rs06l();
+    let metric = Metric::pose(1e-3);
+    let geodesic = solve_geodesic(
+        &robot,
+        &metric,
+        &TABLE3_START,
+        &TABLE3_GOAL,
+        &BoundaryValueOptions::default(),
+    )
+    .expect("the paper's move");
+    let limits = Limits {
+        max_velocity: vec![
+            Some(1.0),
+            Some(1.0),
+            Some(1.2),
+            Some(2.0),
+            Some(2.0),
+            Some(3.0),
+        ],
+        max_acceleration: vec![
+            Some(2.0),
+            Some(2.0),
+            Some(3.0),
+            Some(5.0),
+            Some(5.0),
+            Some(8.0),
+        ],
+        ..Limits::default()
+    };
+    let default = TimeOptimalOptions::default();
+    for segments in [default.segments / 2, default.segments, default.segments * 2] {
+        let options = TimeOptimalOptions {
+            segments,
+            ..default
+        };
+        c.bench_function(
+            &format!(
+                "time-optimal profile, paper move, velocity + acceleration, {segments} segments"
+            ),
+            |b| {
+                b.iter(|| {
+                    time_optimal_profile(&robot, &metric, &geodesic, black_box(&limits), &options)
+                        .expect("feasible")
+                })
+            },
+        );
+    }
+    c.bench_function(
+        "time-optimal trajectory, paper move, velocity + acceleration, sampled at 1 kHz and checked",
+        |b| {
+            b.iter(|| {
+                time_optimal_trajectory(&robot, &metric, &geodesic, black_box(&limits), &default, 1000.0)
+                    .expect("feasible")
+            })
+        },
+    );
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
