@@ -40,10 +40,12 @@ pub fn time_law_named(name: &str) -> Result<TimeLaw, CliError> {
 /// metric on a redundant arm the flag that fixes it.
 pub fn planning_error(error: geotraj::Error, options: &PlanOptions) -> CliError {
     match error {
-        geotraj::Error::Singularity { s, .. } => CliError::Singularity {
-            t: options.time_law.time_at(s, options.duration),
-            source: error,
-        },
+        geotraj::Error::Singularity { s, .. } if options.time_law != TimeLaw::Optimal => {
+            CliError::Singularity {
+                t: options.time_law.time_at(s, options.duration),
+                source: error,
+            }
+        }
         geotraj::Error::RankDeficientMetric { .. } => CliError::Hinted {
             source: error,
             hint: "use --metric pose+joint (the default for robots with more than 6 joints)",

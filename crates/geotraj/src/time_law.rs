@@ -18,21 +18,28 @@ pub enum TimeLaw {
     /// `s = 35 tau^4 - 84 tau^5 + 70 tau^6 - 20 tau^7`: rest to rest with zero velocity,
     /// acceleration and jerk at both ends.
     Septic,
+    /// The time-optimal rest-to-rest law under the planner's limits
+    /// ([`crate::planner::PlanOptions::limits`]): the duration is its result, not an input.
+    /// It has no closed form in `t / T`, so the planner computes it
+    /// ([`crate::time_optimal::time_optimal_trajectory`]) and [`crate::trajectory`]'s sampling
+    /// refuses it; [`TimeLaw::phase`] and [`TimeLaw::time_at`] treat it as `Uniform`.
+    Optimal,
 }
 
 impl std::str::FromStr for TimeLaw {
     type Err = Error;
 
-    /// `uniform`, `quintic` or `septic` (the command line's `--time-law` names).
+    /// `uniform`, `quintic`, `septic` or `optimal` (the command line's `--time-law` names).
     fn from_str(name: &str) -> Result<TimeLaw, Error> {
         match name {
             "uniform" => Ok(TimeLaw::Uniform),
             "quintic" => Ok(TimeLaw::Quintic),
             "septic" => Ok(TimeLaw::Septic),
+            "optimal" => Ok(TimeLaw::Optimal),
             other => Err(Error::UnknownName {
                 what: "time law",
                 name: other.to_string(),
-                known: "uniform, quintic or septic",
+                known: "uniform, quintic, septic or optimal",
             }),
         }
     }
@@ -62,7 +69,7 @@ impl TimeLaw {
         );
         // Polynomial in tau: coefficients c[k] of tau^k.
         let c: &[f64] = match self {
-            TimeLaw::Uniform => &[0.0, 1.0],
+            TimeLaw::Uniform | TimeLaw::Optimal => &[0.0, 1.0],
             TimeLaw::Quintic => &[0.0, 0.0, 0.0, 10.0, -15.0, 6.0],
             TimeLaw::Septic => &[0.0, 0.0, 0.0, 0.0, 35.0, -84.0, 70.0, -20.0],
         };
@@ -105,10 +112,10 @@ impl TimeLaw {
     }
 
     /// The largest `ds/dtau` over `[0, 1]` (1, 15/8, 35/16): how much faster than uniform the
-    /// law moves at its peak.
+    /// law moves at its peak (1 for `Optimal`, which has no fixed shape).
     pub fn peak_speed_factor(&self) -> f64 {
         match self {
-            TimeLaw::Uniform => 1.0,
+            TimeLaw::Uniform | TimeLaw::Optimal => 1.0,
             TimeLaw::Quintic => 15.0 / 8.0,
             TimeLaw::Septic => 35.0 / 16.0,
         }

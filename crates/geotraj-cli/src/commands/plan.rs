@@ -67,6 +67,7 @@ pub fn run(
             solve_time: plan.solve_time,
             sample_time: plan.sample_time,
             time_law: time_law.to_string(),
+            optimal: plan.profile.as_ref().map(|p| (p, planner.limits())),
         });
     if let Some(path) = report {
         crate::report::write_plan_report(path, planner, &plan, &summary)?;

@@ -125,7 +125,7 @@ pub fn write_report(path: &Path, input: &ReportInput) -> Result<(), CliError> {
 
 /// How `planner` treats joint limits, in words.
 fn limit_policy(planner: &Planner) -> String {
-    match planner.options().limits {
+    match planner.options().limit_policy {
         LimitPolicy::Enforce => "position and velocity limits enforced: a violation is an error",
         LimitPolicy::Report => "limits checked along the path and reported, not enforced",
     }

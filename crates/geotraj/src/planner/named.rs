@@ -123,12 +123,13 @@ impl NamedOptions {
                 all_branches: self.all_branches,
                 allow_singular_goal: self.allow_singular_goal,
             },
-            limits: if self.allow_limit_violations {
+            limit_policy: if self.allow_limit_violations {
                 LimitPolicy::Report
             } else {
                 LimitPolicy::Enforce
             },
             max_solve_time: Some(max_solve_time),
+            ..Default::default()
         };
         options.validate()?;
         Ok(options)

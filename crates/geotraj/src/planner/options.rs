@@ -3,9 +3,11 @@
 
 use crate::error::Error;
 use crate::geodesic::{BoundaryValueMethod, BoundaryValueOptions, CollocationOptions, Integrator};
+use crate::limits::Limits;
 use crate::metric::{JointMetric, Metric, MetricTerm};
 use crate::robot::Robot;
 use crate::time_law::TimeLaw;
+use crate::time_optimal::TimeOptimalOptions;
 use crate::trajectory::SamplingOptions;
 use std::time::Duration;
 
@@ -87,7 +89,8 @@ pub enum LimitPolicy {
 pub struct PlanOptions {
     /// The metric; `None`: [`default_metric`] of the robot.
     pub metric: Option<Metric>,
-    /// Duration `T` of the move (s).
+    /// Duration `T` of the move (s); unused by [`TimeLaw::Optimal`], whose duration is its
+    /// result.
     pub duration: f64,
     /// Sample rate (Hz): samples at `k / rate` and at `T`.
     pub rate: f64,
@@ -101,8 +104,13 @@ pub struct PlanOptions {
     pub method: BoundaryValueMethod,
     /// Pose ends.
     pub pose_end: PoseEndOptions,
-    /// Joint limits along the path.
-    pub limits: LimitPolicy,
+    /// What a joint position (or robot velocity) limit crossed along the samples does.
+    pub limit_policy: LimitPolicy,
+    /// The limits of [`TimeLaw::Optimal`], over the robot's own where they give none
+    /// ([`Limits::or_robot`]). Default: none of their own, so the robot's.
+    pub limits: Limits,
+    /// How [`TimeLaw::Optimal`] is computed (grid, gravity, margin).
+    pub time_optimal: TimeOptimalOptions,
     /// The work budget of one [`crate::planner::Planner::plan`]: the wall-clock time its
     /// boundary-value solves (every branch of a pose end included) may take before it ends
     /// with [`Error::SolveTimeExceeded`]. `None` (the default): no time budget (every solver
@@ -121,7 +129,9 @@ impl Default for PlanOptions {
             tolerance: 1e-10,
             method: BoundaryValueMethod::Auto,
             pose_end: PoseEndOptions::default(),
-            limits: LimitPolicy::Enforce,
+            limit_policy: LimitPolicy::Enforce,
+            limits: Limits::default(),
+            time_optimal: TimeOptimalOptions::default(),
             max_solve_time: None,
         }
     }
@@ -160,7 +170,12 @@ impl PlanOptions {
 
     /// Checks every option that does not depend on the robot, naming the first bad one.
     pub fn validate(&self) -> Result<(), Error> {
-        self.sampling().validate()?;
+        if self.time_law == TimeLaw::Optimal {
+            Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
+            self.time_optimal.validate()?;
+        } else {
+            self.sampling().validate()?;
+        }
         self.integrator.validate()?;
         Error::require_positive(
             "boundary-value tolerance",

@@ -10,8 +10,8 @@ mod hermite;
 mod report;
 
 pub use report::{
-    cartesian_deviation, check_limits, peak_joint_values, rotation_angle, CartesianDeviation,
-    PeakValues,
+    cartesian_deviation, check_limits, check_position_limits, peak_joint_values, rotation_angle,
+    CartesianDeviation, PeakValues,
 };
 
 use crate::error::Error;
@@ -21,6 +21,7 @@ use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::metric::{geodesic_derivatives, Metric};
 use crate::robot::Robot;
 use crate::time_law::{check_duration, Phase, TimeLaw};
+
 use nalgebra::{Matrix3, Vector3};
 
 /// The tool frame at one sample (world frame, SI units).
@@ -96,6 +97,15 @@ impl SamplingOptions {
 
     /// Checks duration and rate, and that the sample count stays reasonable (at most 10^8).
     pub fn validate(&self) -> Result<(), Error> {
+        if self.time_law == TimeLaw::Optimal {
+            return Err(Error::InvalidParameter {
+                name: "time law optimal",
+                requirement: "computed from limits by the planner or \
+                              time_optimal::time_optimal_trajectory, not sampled at a given \
+                              duration (value: the duration given)",
+                value: self.duration,
+            });
+        }
         check_duration(self.duration)?;
         Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
         // Checked before any allocation: a sample holds about 0.7 kB, its CSV line as much.
@@ -125,12 +135,12 @@ impl SamplingOptions {
 
 /// The geodesic and the tool at one path parameter, derivatives with respect to `s`.
 #[derive(Clone, Copy, Debug)]
-struct PathPoint {
-    q: JointVector,
-    v: JointVector,
-    a: JointVector,
-    j: JointVector,
-    tool: ToolMotion,
+pub(crate) struct PathPoint {
+    pub(crate) q: JointVector,
+    pub(crate) v: JointVector,
+    pub(crate) a: JointVector,
+    pub(crate) j: JointVector,
+    pub(crate) tool: ToolMotion,
 }
 
 /// The exact [`PathPoint`] at `s`: the dense path's `(q, v)`, then acceleration, jerk and tool
@@ -164,7 +174,7 @@ fn exact_point(
 /// `s1, s2, s3` the time derivatives of `s`: `qd = v s1`, `qdd = a s1^2 + v s2`,
 /// `qddd = j s1^3 + 3 a s1 s2 + v s3`, and the same for the tool's velocity, acceleration and
 /// jerk; position and rotation by forward kinematics.
-fn assemble(
+pub(crate) fn assemble(
     robot: &Robot,
     t: f64,
     duration: f64,
@@ -328,6 +338,85 @@ impl StepInterpolant {
     }
 }
 
+/// The path `s -> (q, dq/ds, d2q/ds2, d3q/ds3)` and the tool's motion along it, exact at the
+/// integrator's step boundaries and septic (joints) or quintic (tool) Hermite in between (see
+/// [`sample_trajectory`]): what sampling and the time-optimal law evaluate the path with.
+pub(crate) struct PathInterpolant<'a> {
+    n: usize,
+    steps: Vec<StepInterpolant>,
+    /// On a fixed-step path (RK4), every point is evaluated exactly instead (see
+    /// [`PathInterpolant::new`]).
+    exact: Option<ExactPath<'a>>,
+}
+
+/// What [`exact_point`] needs.
+struct ExactPath<'a> {
+    robot: &'a Robot,
+    metric: &'a Metric,
+    geodesic: &'a Geodesic,
+    guards: &'a Guards,
+}
+
+impl<'a> PathInterpolant<'a> {
+    /// The interpolant of `geodesic`, from exact points at its interpolation nodes.
+    pub(crate) fn new(
+        robot: &'a Robot,
+        metric: &'a Metric,
+        geodesic: &'a Geodesic,
+        guards: &'a Guards,
+    ) -> Result<PathInterpolant<'a>, Error> {
+        let n = robot.dof();
+        if geodesic.path.has_equal_steps() {
+            // A fixed step leaves a local error O(h^5) in its end state, which the exact
+            // derivatives there do not share: Hermite pieces between such nodes carry a jerk
+            // error O(h^5 / h^3) that no step count removes (up to 1e-4 of the peak jerk).
+            // Every point is evaluated exactly instead, on the integrator's own dense output.
+            return Ok(PathInterpolant {
+                n,
+                steps: Vec::new(),
+                exact: Some(ExactPath {
+                    robot,
+                    metric,
+                    geodesic,
+                    guards,
+                }),
+            });
+        }
+        // The nodes are the integrator's own points: there (q, v) carry the integration's full
+        // accuracy (the dense output in between is less accurate, and differentiating it would
+        // amplify that). A collocation polynomial is exact everywhere; its nodes are refined.
+        let grid = geodesic.path.interpolation_nodes();
+        let nodes = grid
+            .iter()
+            .map(|&s| exact_point(robot, metric, geodesic, guards, s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let steps = grid
+            .windows(2)
+            .zip(nodes.windows(2))
+            .map(|(s, p)| StepInterpolant::new(n, s[0], s[1] - s[0], &p[0], &p[1]))
+            .collect();
+        Ok(PathInterpolant {
+            n,
+            steps,
+            exact: None,
+        })
+    }
+
+    /// The path point at `s`, clamped to `[0, 1]`. Errors: those of [`exact_point`] on a
+    /// fixed-step path (a singular metric at `s`).
+    pub(crate) fn point(&self, s: f64) -> Result<PathPoint, Error> {
+        let s = s.clamp(0.0, 1.0);
+        if let Some(e) = &self.exact {
+            return exact_point(e.robot, e.metric, e.geodesic, e.guards, s);
+        }
+        let k = self
+            .steps
+            .partition_point(|st| st.s0 <= s)
+            .saturating_sub(1);
+        Ok(self.steps[k].point(self.n, s))
+    }
+}
+
 /// Samples `geodesic` over `[0, T]` at `options.rate`, with all derivatives.
 ///
 /// Acceleration, jerk and the tool's motion are evaluated exactly (as by [`sample_at`]) at the
@@ -346,48 +435,18 @@ pub fn sample_trajectory(
     guards: &Guards,
 ) -> Result<Trajectory, Error> {
     options.validate()?;
-    let n = robot.dof();
-    if geodesic.path.has_equal_steps() {
-        // A fixed step leaves a local error O(h^5) in its end state, which the exact
-        // derivatives there do not share: Hermite pieces between such nodes carry a jerk error
-        // O(h^5 / h^3) that no step count removes (up to 1e-4 of the peak jerk). Every sample
-        // is evaluated exactly instead, on the integrator's own dense output.
-        let samples = options
-            .times()
-            .into_iter()
-            .map(|t| sample_at(robot, metric, geodesic, options, guards, t))
-            .collect::<Result<Vec<_>, _>>()?;
-        return Ok(Trajectory {
-            joint_names: robot.joint_names(),
-            duration: options.duration,
-            samples,
-        });
-    }
-    // The nodes are the integrator's own points: there (q, v) carry the integration's full
-    // accuracy (the dense output in between is less accurate, and differentiating it would
-    // amplify that). A collocation polynomial is exact everywhere; its nodes are refined.
-    let grid = geodesic.path.interpolation_nodes();
-    let nodes = grid
-        .iter()
-        .map(|&s| exact_point(robot, metric, geodesic, guards, s))
-        .collect::<Result<Vec<_>, _>>()?;
-    let steps: Vec<StepInterpolant> = grid
-        .windows(2)
-        .zip(nodes.windows(2))
-        .map(|(s, p)| StepInterpolant::new(n, s[0], s[1] - s[0], &p[0], &p[1]))
-        .collect();
+    let path = PathInterpolant::new(robot, metric, geodesic, guards)?;
     let times = options.times();
     let mut samples = Vec::with_capacity(times.len());
     for t in times {
         let phase = options.time_law.phase(t, options.duration);
         let s = phase.s.clamp(0.0, 1.0);
-        let k = steps.partition_point(|st| st.s0 <= s).saturating_sub(1);
         samples.push(assemble(
             robot,
             t,
             options.duration,
             &phase,
-            &steps[k].point(n, s),
+            &path.point(s)?,
             guards,
         )?);
     }

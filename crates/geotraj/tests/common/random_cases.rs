@@ -212,8 +212,9 @@ impl Case {
                 regularization: Some(lambda),
                 ..Default::default()
             },
-            limits: LimitPolicy::Report,
+            limit_policy: LimitPolicy::Report,
             max_solve_time: Some(budget),
+            ..Default::default()
         };
         Case {
             seed,
