@@ -69,7 +69,7 @@ def test_library_errors_are_geotraj_errors_with_the_library_message(rs06l):
     assert issubclass(geotraj.Error, ValueError)
     with pytest.raises(geotraj.Error, match=r"^unknown robot \"nope\": not one of the built-in robots \(rs06l"):
         geotraj.Robot.builtin("nope")
-    with pytest.raises(geotraj.Error, match=r"^unknown time law \"cubic\"; use uniform, quintic or septic$"):
+    with pytest.raises(geotraj.Error, match=r"^unknown time law \"cubic\"; use uniform, quintic, septic or optimal$"):
         rs06l.plan(PAPER_START, PAPER_GOAL, time_law="cubic")
     with pytest.raises(geotraj.Error, match=r"^duration must be positive and finite \(s\), got -1$"):
         rs06l.plan(PAPER_START, PAPER_GOAL, duration=-1.0)
