@@ -155,10 +155,15 @@ impl Limits {
     }
 
     /// These limits with the robot's where they give none: a per-joint list that is empty, or
-    /// an entry that is `None`, takes the robot's value ([`Limits::from_robot`]). Tool limits
-    /// and scaling factors are these limits' own.
+    /// an entry that is `None`, takes the robot's value ([`Limits::from_robot`]); the robot's
+    /// effort limits only when every moving link has mass properties (without them no torque
+    /// can be computed, and a URDF's efforts would make every plan of such an arm fail). Tool
+    /// limits and scaling factors are these limits' own.
     pub fn or_robot(&self, robot: &Robot) -> Limits {
-        let own = Limits::from_robot(robot);
+        let mut own = Limits::from_robot(robot);
+        if crate::dynamics::require_inertials(robot).is_err() {
+            own.max_torque.clear();
+        }
         let merge = |mine: &[Option<f64>], theirs: &[Option<f64>]| -> Vec<Option<f64>> {
             if mine.is_empty() {
                 return theirs.to_vec();

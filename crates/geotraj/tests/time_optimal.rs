@@ -762,3 +762,97 @@ fn near_a_wrist_singularity_the_law_slows_down_instead_of_failing() {
         "{slowest} {fastest}"
     );
 }
+
+#[test]
+fn torque_limits_need_mass_properties_but_a_urdf_effort_alone_does_not_fail_a_plan() {
+    // The built-in UR5 has effort limits but no inertials.
+    let robot = builtin_robot("ur5").unwrap();
+    let g = joint_geodesic(
+        &robot,
+        &[0.0, -1.0, 1.0, -1.0, -1.5, 0.0],
+        &[0.5, -0.8, 0.7, -1.2, -1.3, 0.4],
+    );
+    let explicit = Limits {
+        max_torque: vec![Some(100.0); 6],
+        ..vel_acc(6, 1.0, 2.0)
+    };
+    let e = time_optimal_profile(
+        &robot,
+        &Metric::joint(6),
+        &g,
+        &explicit,
+        &TimeOptimalOptions::default(),
+    )
+    .expect_err("no inertials");
+    assert!(
+        matches!(e, Error::Limits(LimitsError::TorqueWithoutInertials(_))),
+        "{e}"
+    );
+    // Merged with the robot's, its efforts are left out rather than failing every plan.
+    let merged = vel_acc(6, 1.0, 2.0).or_robot(&robot);
+    assert!(merged.max_torque.is_empty());
+    assert!(time_optimal_profile(
+        &robot,
+        &Metric::joint(6),
+        &g,
+        &merged,
+        &TimeOptimalOptions::default()
+    )
+    .is_ok());
+}
+
+/// The front door: `TimeLaw::Optimal` with the planner's limits over the robot's own, to a pose
+/// goal; the plan carries the profile, its samples meet the limits and end at the goal at rest.
+#[test]
+fn the_planner_plans_time_optimally_to_a_pose_goal() {
+    use geotraj::kinematics::forward_kinematics;
+    use geotraj::planner::{PlanOptions, Planner};
+    use geotraj::time_law::TimeLaw;
+    let robot = builtin_robot("ur5").unwrap();
+    let start = [0.6, -1.0, 1.1, -1.7, -1.5, 0.3];
+    let goal_q = [0.9, -1.2, 1.4, -1.6, -1.4, 0.5];
+    let goal = forward_kinematics(&robot, &goal_q);
+    let limits = Limits {
+        max_acceleration: vec![Some(3.0); 6],
+        max_tool_speed: Some(0.25),
+        ..Limits::default()
+    };
+    let planner = Planner::new(
+        &robot,
+        PlanOptions {
+            time_law: TimeLaw::Optimal,
+            limits: limits.clone(),
+            rate: 500.0,
+            ..PlanOptions::default()
+        },
+    );
+    let plan = planner.plan(start, goal).expect("plans");
+    let profile = plan
+        .profile
+        .as_ref()
+        .expect("an optimal plan has its profile");
+    assert_eq!(plan.trajectory.duration, profile.duration());
+    // The robot's own velocity limits join the given ones.
+    let effective = planner.limits();
+    assert_eq!(effective.max_velocity.len(), 6);
+    assert_eq!(effective.velocity(0), robot.joints()[0].limits.velocity);
+    assert!(worst_ratio(&robot, &effective, &plan.trajectory).0 <= 1.0);
+    assert!(profile
+        .phases()
+        .iter()
+        .any(|p| p.kind == LimitKind::ToolSpeed));
+    let last = plan.trajectory.samples.last().unwrap();
+    assert!(last.q.sub(&plan.geodesic.goal).max_abs() < 1e-9);
+    assert!(cartesian_deviation(&plan.trajectory).line_distance < 1e-6);
+    // A duration makes no difference to the optimal law.
+    let other = Planner::new(
+        &robot,
+        PlanOptions {
+            duration: 1.0,
+            ..planner.options().clone()
+        },
+    )
+    .plan(start, goal)
+    .unwrap();
+    assert_eq!(other.trajectory.duration, plan.trajectory.duration);
+}

@@ -177,17 +177,19 @@ impl PathConstraints {
                 self.point(2 * i + 1).x_max(margin),
             ]
         };
-        let mut stages = reachability::Stages::with_capacity(n, 3 * self.per_point + 1);
-        for i in 0..n {
-            stages.push(self.segment(i), self.h, margin, x_max(i));
-        }
-        let solution = reachability::solve(&stages, self.h).map_err(|failed| {
+        let stage = |i: usize, out: &mut reachability::Stages| {
+            out.push(self.segment(i), self.h, margin, x_max(i));
+        };
+        let solution = reachability::solve(n, self.h, stage).map_err(|failed| {
             // The first segment that is infeasible on its own (at any speed it may have), or
             // else the one where the backward pass failed.
+            let mut one = reachability::Stages::default();
             let i = (0..n)
                 .find(|&i| {
+                    one.clear();
+                    stage(i, &mut one);
                     let next = (0.0, if i + 1 == n { 0.0 } else { f64::INFINITY });
-                    lp::feasible_x(&stages.get(i), self.h, next).is_none()
+                    lp::feasible_x(&one.get(0), self.h, next).is_none()
                 })
                 .unwrap_or(failed);
             let next = (0.0, if i + 1 == n { 0.0 } else { f64::INFINITY });

@@ -82,9 +82,12 @@ impl Stages {
         }
     }
 
-    /// The number of stages.
-    pub fn len(&self) -> usize {
-        self.ends.len()
+    /// Empties the list, keeping its memory.
+    pub fn clear(&mut self) {
+        self.upper.clear();
+        self.lower.clear();
+        self.ends.clear();
+        self.x_range.clear();
     }
 }
 
@@ -94,13 +97,24 @@ pub(crate) struct GridSolution {
     pub u: Vec<f64>,
 }
 
-/// Backward and forward passes over the stages of segments of length `h`. Fails with the
-/// index of the segment where no admissible motion exists.
-pub(crate) fn solve(stages: &Stages, h: f64) -> Result<GridSolution, usize> {
-    let n = stages.len();
+/// Backward and forward passes over `n` segments of length `h`, `stage(i, out)` appending the
+/// stage of segment `i` to an empty `out` (stages are built where they are used, twice, rather
+/// than stored: that is cheaper than the memory of all of them). Fails with the index of the
+/// segment where no admissible motion exists.
+pub(crate) fn solve(
+    n: usize,
+    h: f64,
+    stage: impl Fn(usize, &mut Stages),
+) -> Result<GridSolution, usize> {
+    let mut scratch = Stages::with_capacity(1, 64);
+    let build = |i: usize, scratch: &mut Stages| {
+        scratch.clear();
+        stage(i, scratch);
+    };
     let mut sets = vec![(0.0, 0.0); n + 1];
     for i in (0..n).rev() {
-        sets[i] = feasible_x(&stages.get(i), h, sets[i + 1]).ok_or(i)?;
+        build(i, &mut scratch);
+        sets[i] = feasible_x(&scratch.get(0), h, sets[i + 1]).ok_or(i)?;
     }
     if sets[0].0 > 0.0 {
         return Err(0);
@@ -108,7 +122,8 @@ pub(crate) fn solve(stages: &Stages, h: f64) -> Result<GridSolution, usize> {
     let mut x = vec![0.0; n + 1];
     let mut u = vec![0.0; n];
     for i in 0..n {
-        let (_, hi) = u_range(&stages.get(i), h, sets[i + 1], x[i]);
+        build(i, &mut scratch);
+        let (_, hi) = u_range(&scratch.get(0), h, sets[i + 1], x[i]);
         let next = if i + 1 == n {
             0.0
         } else {
