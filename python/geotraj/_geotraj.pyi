@@ -1,5 +1,6 @@
 """Type stubs of the geotraj extension module (re-exported by `geotraj`)."""
 
+from collections.abc import Sequence
 from typing import Literal, overload
 
 import numpy as np
@@ -93,7 +94,7 @@ class Robot:
         duration: float = 5.0,
         rate: float = 1000.0,
         metric: str | None = None,
-        time_law: Literal["uniform", "quintic", "septic"] = "uniform",
+        time_law: Literal["uniform", "quintic", "septic", "optimal"] = "uniform",
         integrator: Literal["dopri5", "rk4"] = "dopri5",
         rk4_steps: int = 2000,
         integration_tolerance: float = 1e-12,
@@ -104,6 +105,16 @@ class Robot:
         all_branches: bool = False,
         allow_singular_goal: bool = False,
         allow_limit_violations: bool = False,
+        max_solve_time: float = 5.0,
+        max_velocity: float | Sequence[float] | None = None,
+        max_acceleration: float | Sequence[float] | None = None,
+        max_jerk: float | Sequence[float] | None = None,
+        max_torque: float | Sequence[float] | None = None,
+        max_tool_speed: float | None = None,
+        max_tool_angular_speed: float | None = None,
+        max_tool_acceleration: float | None = None,
+        velocity_scaling: float = 1.0,
+        acceleration_scaling: float = 1.0,
     ) -> Plan:
         """The geodesic trajectory from configuration q0 to configuration q1."""
     def plan_to_pose(
@@ -114,7 +125,7 @@ class Robot:
         duration: float = 5.0,
         rate: float = 1000.0,
         metric: str | None = None,
-        time_law: Literal["uniform", "quintic", "septic"] = "uniform",
+        time_law: Literal["uniform", "quintic", "septic", "optimal"] = "uniform",
         integrator: Literal["dopri5", "rk4"] = "dopri5",
         rk4_steps: int = 2000,
         integration_tolerance: float = 1e-12,
@@ -125,6 +136,16 @@ class Robot:
         all_branches: bool = False,
         allow_singular_goal: bool = False,
         allow_limit_violations: bool = False,
+        max_solve_time: float = 5.0,
+        max_velocity: float | Sequence[float] | None = None,
+        max_acceleration: float | Sequence[float] | None = None,
+        max_jerk: float | Sequence[float] | None = None,
+        max_torque: float | Sequence[float] | None = None,
+        max_tool_speed: float | None = None,
+        max_tool_angular_speed: float | None = None,
+        max_tool_acceleration: float | None = None,
+        velocity_scaling: float = 1.0,
+        acceleration_scaling: float = 1.0,
     ) -> Plan:
         """The geodesic trajectory from q0 to the tool pose [x, y, z, qx, qy, qz, qw]."""
     def fk(self, q: ArrayLike) -> tuple[F64Array, F64Array]:

@@ -10,7 +10,9 @@ use pyo3::types::PyDict;
 /// accepted too, through `**{"lambda": ...}`).
 pub const OPTION_NAMES: &str = "duration, rate, metric, time_law, integrator, rk4_steps, \
      integration_tolerance, tolerance, method, lambda_, length_scale, all_branches, \
-     allow_singular_goal, allow_limit_violations";
+     allow_singular_goal, allow_limit_violations, max_solve_time, max_velocity, max_acceleration, \
+     max_jerk, max_torque, max_tool_speed, max_tool_angular_speed, max_tool_acceleration, \
+     velocity_scaling, acceleration_scaling";
 
 fn typed<'py, T: FromPyObjectOwned<'py>>(
     name: &str,
@@ -24,6 +26,17 @@ fn typed<'py, T: FromPyObjectOwned<'py>>(
             .map_or_else(|_| "?".to_string(), |n| n.to_string());
         PyTypeError::new_err(format!("{name}: expected {what}, got {type_name}"))
     })
+}
+
+/// One number for every joint or a sequence of one per joint (the `--max-*` flags' forms).
+fn joint_values(name: &str, value: &Bound<'_, PyAny>) -> PyResult<Option<Vec<f64>>> {
+    if value.is_none() {
+        return Ok(None);
+    }
+    if let Ok(x) = value.extract::<f64>() {
+        return Ok(Some(vec![x]));
+    }
+    typed::<Vec<f64>>(name, value, "a number or a sequence of numbers").map(Some)
 }
 
 /// The options of `kwargs` (the command line's defaults for those not given). Unknown names
@@ -53,6 +66,20 @@ pub fn named_options(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<NamedOption
             "all_branches" => o.all_branches = typed(&name, &value, flag)?,
             "allow_singular_goal" => o.allow_singular_goal = typed(&name, &value, flag)?,
             "allow_limit_violations" => o.allow_limit_violations = typed(&name, &value, flag)?,
+            "max_solve_time" => o.max_solve_time = typed(&name, &value, number)?,
+            "max_velocity" => o.max_velocity = joint_values(&name, &value)?,
+            "max_acceleration" => o.max_acceleration = joint_values(&name, &value)?,
+            "max_jerk" => o.max_jerk = joint_values(&name, &value)?,
+            "max_torque" => o.max_torque = joint_values(&name, &value)?,
+            "max_tool_speed" => o.max_tool_speed = typed(&name, &value, "a number or None")?,
+            "max_tool_angular_speed" => {
+                o.max_tool_angular_speed = typed(&name, &value, "a number or None")?
+            }
+            "max_tool_acceleration" => {
+                o.max_tool_acceleration = typed(&name, &value, "a number or None")?
+            }
+            "velocity_scaling" => o.velocity_scaling = typed(&name, &value, number)?,
+            "acceleration_scaling" => o.acceleration_scaling = typed(&name, &value, number)?,
             other => {
                 return Err(PyTypeError::new_err(format!(
                     "unexpected keyword argument '{other}'; the plan options are {OPTION_NAMES}"

@@ -182,11 +182,15 @@ impl Robot {
     ///
     /// Options (keyword only, the command line's names and defaults): duration=5.0 (s),
     /// rate=1000.0 (Hz), metric=None (text such as "pose", "kinetic", "pose+1e-3*joint";
-    /// None: the robot's default), time_law="uniform" ("quintic", "septic"),
+    /// None: the robot's default), time_law="uniform" ("quintic", "septic", "optimal"),
     /// integrator="dopri5" ("rk4"), rk4_steps=2000, integration_tolerance=1e-12,
     /// tolerance=1e-10 (rad), method="auto" ("shooting", "collocation"), lambda_=1e-3,
     /// length_scale=1e-3 (m), all_branches=False, allow_singular_goal=False,
-    /// allow_limit_violations=False. Raises geotraj.Error when the move cannot be planned.
+    /// allow_limit_violations=False, max_solve_time=5.0 (s); the limits of the "optimal" time
+    /// law over the robot's own: max_velocity, max_acceleration, max_jerk, max_torque (one
+    /// number or one per joint), max_tool_speed, max_tool_angular_speed,
+    /// max_tool_acceleration, velocity_scaling=1.0, acceleration_scaling=1.0. Raises
+    /// geotraj.Error when the move cannot be planned.
     #[pyo3(signature = (q0, q1, **options))]
     fn plan(
         &self,

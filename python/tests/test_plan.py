@@ -130,3 +130,28 @@ def test_pickled_plan_is_equal(rs06l):
     for name in ("t", "q", "dq", "ddq", "dddq", "tool_position", "tool_rotation", "goal"):
         assert np.array_equal(getattr(plan, name), getattr(again, name))
     assert again.report == plan.report
+
+
+def test_optimal_time_law_under_joint_limits(rs06l):
+    plan = rs06l.plan(
+        PAPER_START,
+        PAPER_GOAL,
+        time_law="optimal",
+        rate=500.0,
+        max_velocity=0.5,
+        max_acceleration=[2.0, 2.0, 2.0, 4.0, 4.0, 4.0],
+    )
+    # The duration is the law's result, and the last sample is at it.
+    assert plan.t[-1] == plan.duration
+    assert plan.duration > 0.0
+    assert np.all(np.abs(plan.dq) <= 0.5 * (1 + 1e-9))
+    limit = np.array([2.0, 2.0, 2.0, 4.0, 4.0, 4.0])
+    assert np.all(np.abs(plan.ddq) <= limit * (1 + 1e-9))
+    # Some joint reaches the velocity limit on the way: the law is as fast as the limits allow.
+    assert np.max(np.abs(plan.dq)) > 0.5 * (1 - 1e-3)
+    assert np.all(plan.dq[0] == 0.0) and np.all(np.abs(plan.dq[-1]) < 1e-9)
+
+
+def test_a_limit_list_of_the_wrong_length_is_an_error(rs06l):
+    with pytest.raises(geotraj.Error, match="velocity"):
+        rs06l.plan(PAPER_START, PAPER_GOAL, time_law="optimal", max_velocity=[1.0, 2.0])

@@ -7,6 +7,7 @@ use super::options::{
 };
 use crate::error::Error;
 use crate::geodesic::Integrator;
+use crate::limits::{LimitKind, Limits};
 use crate::metric::parse_metric;
 use crate::planner::pose_metric_for;
 use crate::robot::Robot;
@@ -24,7 +25,7 @@ pub struct NamedOptions {
     /// The metric's text ([`parse_metric`]); `None`: the robot's default
     /// ([`pose_metric_for`] with `length_scale` and `lambda`).
     pub metric: Option<String>,
-    /// `uniform`, `quintic` or `septic`. Default `uniform`.
+    /// `uniform`, `quintic`, `septic` or `optimal`. Default `uniform`.
     pub time_law: String,
     /// `dopri5` or `rk4` ([`Integrator::named`]). Default `dopri5`.
     pub integrator: String,
@@ -50,6 +51,25 @@ pub struct NamedOptions {
     /// Work budget of the boundary-value solves (s, wall clock), as `--max-solve-time`.
     /// Default [`DEFAULT_MAX_SOLVE_TIME`].
     pub max_solve_time: f64,
+    /// The limits of the `optimal` time law over the robot's own, as the `--max-*` flags: one
+    /// value for every joint or one per joint (rad/s, rad/s^2, rad/s^3, N m).
+    pub max_velocity: Option<Vec<f64>>,
+    /// See [`NamedOptions::max_velocity`].
+    pub max_acceleration: Option<Vec<f64>>,
+    /// See [`NamedOptions::max_velocity`].
+    pub max_jerk: Option<Vec<f64>>,
+    /// See [`NamedOptions::max_velocity`].
+    pub max_torque: Option<Vec<f64>>,
+    /// Tool linear speed limit (m/s).
+    pub max_tool_speed: Option<f64>,
+    /// Tool angular speed limit (rad/s).
+    pub max_tool_angular_speed: Option<f64>,
+    /// Tool linear acceleration limit per world axis (m/s^2).
+    pub max_tool_acceleration: Option<f64>,
+    /// Factor of every joint velocity limit, in (0, 1]. Default 1.
+    pub velocity_scaling: f64,
+    /// Factor of every joint acceleration limit, in (0, 1]. Default 1.
+    pub acceleration_scaling: f64,
 }
 
 impl Default for NamedOptions {
@@ -70,6 +90,15 @@ impl Default for NamedOptions {
             allow_singular_goal: false,
             allow_limit_violations: false,
             max_solve_time: DEFAULT_MAX_SOLVE_TIME,
+            max_velocity: None,
+            max_acceleration: None,
+            max_jerk: None,
+            max_torque: None,
+            max_tool_speed: None,
+            max_tool_angular_speed: None,
+            max_tool_acceleration: None,
+            velocity_scaling: 1.0,
+            acceleration_scaling: 1.0,
         }
     }
 }
@@ -129,9 +158,31 @@ impl NamedOptions {
                 LimitPolicy::Enforce
             },
             max_solve_time: Some(max_solve_time),
+            limits: self.limits(robot.dof())?,
             ..Default::default()
         };
         options.validate()?;
         Ok(options)
+    }
+
+    /// The [`Limits`] these options name, for an arm of `n` joints (validated).
+    fn limits(&self, n: usize) -> Result<Limits, Error> {
+        let per_joint = |kind, values: &Option<Vec<f64>>| match values {
+            Some(v) => Limits::per_joint(kind, v, n),
+            None => Ok(Vec::new()),
+        };
+        let limits = Limits {
+            max_velocity: per_joint(LimitKind::Velocity, &self.max_velocity)?,
+            max_acceleration: per_joint(LimitKind::Acceleration, &self.max_acceleration)?,
+            max_jerk: per_joint(LimitKind::Jerk, &self.max_jerk)?,
+            max_torque: per_joint(LimitKind::Torque, &self.max_torque)?,
+            max_tool_speed: self.max_tool_speed,
+            max_tool_angular_speed: self.max_tool_angular_speed,
+            max_tool_acceleration: self.max_tool_acceleration,
+            velocity_scaling: self.velocity_scaling,
+            acceleration_scaling: self.acceleration_scaling,
+        };
+        limits.validate(n)?;
+        Ok(limits)
     }
 }
