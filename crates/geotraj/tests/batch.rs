@@ -3,10 +3,11 @@
 
 use geotraj::batch::{plan_many, thread_pool, Job};
 use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
-use geotraj::planner::{LimitPolicy, NamedOptions, PlanOptions, Planner};
+use geotraj::planner::{LimitPolicy, NamedOptions, PlanOptions, Planner, DEFAULT_MAX_SOLVE_TIME};
 use geotraj::robot::builtin::rs06l;
 use geotraj::time_law::TimeLaw;
 use geotraj::Error;
+use std::time::Duration;
 
 #[test]
 fn plans_are_in_input_order_and_equal_to_single_plans() {
@@ -72,19 +73,29 @@ fn named_options_read_the_command_line_names() {
     let robot = rs06l();
     let named: NamedOptions = serde_json::from_str(
         r#"{"duration": 2, "rate": 50, "time_law": "septic", "metric": "pose+joint",
-            "allow_limit_violations": true}"#,
+            "allow_limit_violations": true, "max_solve_time": 0.5,
+            "max_velocity": [1, 2, 3, 4, 5, 6], "max_acceleration": 2.5,
+            "max_tool_speed": 0.25, "velocity_scaling": 0.5}"#,
     )
     .unwrap();
     let options = named.plan_options(&robot).unwrap();
     assert_eq!(options.duration, 2.0);
     assert_eq!(options.time_law, TimeLaw::Septic);
-    assert_eq!(options.limits, LimitPolicy::Report);
+    assert_eq!(options.limit_policy, LimitPolicy::Report);
+    assert_eq!(options.max_solve_time, Some(Duration::from_millis(500)));
+    let v: Vec<Option<f64>> = (1..=6).map(|i| Some(i as f64)).collect();
+    assert_eq!(options.limits.max_velocity, v);
+    assert_eq!(options.limits.max_acceleration, vec![Some(2.5); 6]);
+    assert!(options.limits.max_jerk.is_empty() && options.limits.max_torque.is_empty());
+    assert_eq!(options.limits.max_tool_speed, Some(0.25));
+    assert_eq!(options.limits.velocity_scaling, 0.5);
     assert_eq!(options.metric.unwrap().terms().len(), 2);
     let defaults = NamedOptions::default().plan_options(&robot).unwrap();
     assert_eq!(
         defaults,
         PlanOptions {
             metric: Some(geotraj::planner::default_metric(&robot)),
+            max_solve_time: Some(Duration::from_secs_f64(DEFAULT_MAX_SOLVE_TIME)),
             ..Default::default()
         }
     );
@@ -96,7 +107,7 @@ fn named_options_read_the_command_line_names() {
     });
     assert_eq!(
         e,
-        "unknown time law \"cubic\"; use uniform, quintic or septic"
+        "unknown time law \"cubic\"; use uniform, quintic, septic or optimal"
     );
     let e = bad(NamedOptions {
         method: "newton".into(),
@@ -121,5 +132,20 @@ fn named_options_read_the_command_line_names() {
         ..Default::default()
     });
     assert!(e.starts_with("metric: "), "{e}");
+    let e = bad(NamedOptions {
+        max_velocity: Some(vec![1.0, 2.0]),
+        ..Default::default()
+    });
+    assert!(e.contains("velocity") && e.contains('2'), "{e}");
+    let e = bad(NamedOptions {
+        velocity_scaling: 1.5,
+        ..Default::default()
+    });
+    assert!(e.contains("scaling") && e.contains("1.5"), "{e}");
+    let e = bad(NamedOptions {
+        max_solve_time: 0.0,
+        ..Default::default()
+    });
+    assert!(e.contains("max_solve_time"), "{e}");
     assert!(thread_pool(Some(1)).is_ok());
 }

@@ -53,12 +53,16 @@ pub struct NamedOptions {
     pub max_solve_time: f64,
     /// The limits of the `optimal` time law over the robot's own, as the `--max-*` flags: one
     /// value for every joint or one per joint (rad/s, rad/s^2, rad/s^3, N m).
+    #[serde(deserialize_with = "one_or_per_joint")]
     pub max_velocity: Option<Vec<f64>>,
     /// See [`NamedOptions::max_velocity`].
+    #[serde(deserialize_with = "one_or_per_joint")]
     pub max_acceleration: Option<Vec<f64>>,
     /// See [`NamedOptions::max_velocity`].
+    #[serde(deserialize_with = "one_or_per_joint")]
     pub max_jerk: Option<Vec<f64>>,
     /// See [`NamedOptions::max_velocity`].
+    #[serde(deserialize_with = "one_or_per_joint")]
     pub max_torque: Option<Vec<f64>>,
     /// Tool linear speed limit (m/s).
     pub max_tool_speed: Option<f64>,
@@ -185,4 +189,23 @@ impl NamedOptions {
         limits.validate(n)?;
         Ok(limits)
     }
+}
+
+/// A per-joint limit as a job file gives it: one number for every joint, or a list with one
+/// per joint (as the `--max-*` flags take `2` or `2,2,3,3,4,4`).
+fn one_or_per_joint<'de, D: serde::Deserializer<'de>>(
+    deserializer: D,
+) -> Result<Option<Vec<f64>>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Values {
+        One(f64),
+        PerJoint(Vec<f64>),
+    }
+    Ok(
+        Option::<Values>::deserialize(deserializer)?.map(|v| match v {
+            Values::One(x) => vec![x],
+            Values::PerJoint(x) => x,
+        }),
+    )
 }
