@@ -8,7 +8,7 @@
 //! removes the temporary files still open and exits with 130 or 143 (128 + the signal number,
 //! as a shell reports it). SIGKILL cannot be caught: the target then still holds its previous
 //! content (the rename is the only step that touches it), but a temporary file
-//! `.NAME.PID.tmp` may stay behind.
+//! `.NAME.PID.N.tmp` may stay behind.
 
 use crate::error::CliError;
 use std::collections::BTreeSet;
