@@ -96,6 +96,14 @@ pub enum RobotError {
     /// A URDF that cannot be read as a serial chain.
     #[error(transparent)]
     Urdf(#[from] UrdfError),
+    /// A visual (a shape drawn for a link) that cannot be drawn.
+    #[error("link {link:?} visual: {reason}")]
+    BadVisual {
+        /// The link.
+        link: String,
+        /// What is wrong.
+        reason: String,
+    },
 }
 
 /// A URDF document that cannot be turned into a serial chain ([`crate::robot::urdf`]).

@@ -11,6 +11,7 @@ mod inertial;
 mod joint;
 mod placement;
 pub mod urdf;
+pub mod visual;
 
 pub(crate) use inertial::MassDistribution;
 pub use inertial::{Inertial, Link};
@@ -20,6 +21,7 @@ pub(crate) use placement::{JointStep, Placement};
 use crate::error::{Error, RobotError};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use nalgebra::IsometryMatrix3;
+use visual::{RobotVisuals, VisualShape};
 
 /// Everything that defines a robot, as plain data; [`Robot::new`] checks it.
 #[derive(Clone, Debug)]
@@ -49,6 +51,8 @@ pub struct Robot {
     tool_placement: Placement,
     mass_distributions: Vec<MassDistribution>,
     moving_links_have_inertials: bool,
+    /// What the links look like, where the description says (see [`Robot::with_visuals`]).
+    visuals: Option<RobotVisuals>,
 }
 
 impl Robot {
@@ -155,7 +159,53 @@ impl Robot {
             tool_placement,
             mass_distributions,
             moving_links_have_inertials,
+            visuals: None,
         })
+    }
+
+    /// The robot with `visuals` attached: one list per link (`dof + 1`, base first), every
+    /// origin finite, every box edge, radius and length positive and finite, every colour
+    /// component in `0..=1`. Visuals are for drawing only; no algorithm reads them, and
+    /// [`Robot::spec`] does not hold them.
+    pub fn with_visuals(mut self, visuals: RobotVisuals) -> Result<Robot, RobotError> {
+        if visuals.links.len() != self.dof() + 1 {
+            return Err(RobotError::LinkCount {
+                joints: self.dof(),
+                links: visuals.links.len(),
+            });
+        }
+        for v in visuals.links.iter().flatten() {
+            let bad = |reason: String| RobotError::BadVisual {
+                link: v.link.clone(),
+                reason,
+            };
+            if !isometry_is_finite(&v.origin) {
+                return Err(bad("the visual's origin is not finite".into()));
+            }
+            let dims: &[f64] = match &v.shape {
+                VisualShape::Box { size } => size,
+                VisualShape::Cylinder { radius, length } => &[*radius, *length],
+                VisualShape::Sphere { radius } => &[*radius],
+            };
+            if let Some(d) = dims.iter().find(|d| !(d.is_finite() && **d > 0.0)) {
+                return Err(bad(format!(
+                    "{:?} has a dimension {d} that is not positive and finite",
+                    v.shape
+                )));
+            }
+            if let Some(rgba) = v.rgba {
+                if !rgba.iter().all(|c| (0.0..=1.0).contains(c)) {
+                    return Err(bad(format!("colour {rgba:?} is not within 0..=1")));
+                }
+            }
+        }
+        self.visuals = Some(visuals);
+        Ok(self)
+    }
+
+    /// What the links look like, where the description says (URDF `<visual>` primitives).
+    pub fn visuals(&self) -> Option<&RobotVisuals> {
+        self.visuals.as_ref()
     }
 
     /// Short name.

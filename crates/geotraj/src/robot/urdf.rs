@@ -1,8 +1,8 @@
 //! URDF import: a serial chain between two links of a URDF tree, as a [`Robot`].
 //!
 //! Reads the `<link>` and `<joint>` children of `<robot>` (ROS URDF specification,
-//! <http://wiki.ros.org/urdf/XML>) with the `roxmltree` XML parser; every other element
-//! (`<gazebo>`, `<transmission>`, `<material>`, visuals, collisions) is ignored.
+//! <http://wiki.ros.org/urdf/XML>) with the `roxmltree` XML parser, and the `<material>` colours
+//! of its visuals; every other element (`<gazebo>`, `<transmission>`, collisions) is ignored.
 //!
 //! * The chain runs from the base link down to the tip link. Each revolute, continuous
 //!   (limits `-inf..inf`) or prismatic joint on it becomes a [`Joint`]; a fixed joint on it is
@@ -27,7 +27,15 @@
 //!   it do not move and carry no kinetic energy: the model's base link gets `inertial: None`
 //!   and their inertials are not checked.
 //! * Links not below the base link are not part of the model.
+//! * Visuals: each `<visual>` box, cylinder or sphere of a link below the base becomes a
+//!   [`Visual`] of the model link that link is rigidly attached to (by the same rule as the
+//!   inertials), posed `pose_link origin_visual` in that model link's frame, where `pose_link`
+//!   places the URDF link in it (the fixed joints between, at `q = 0`). Its colour is the
+//!   `<material>`'s `<color rgba>`, given inline or by the name of a top-level `<material>`.
+//!   Meshes (and any other geometry) are counted in [`RobotVisuals::undrawn`]. A URDF with any
+//!   `<visual>` below the base gives a robot with [`Robot::visuals`].
 
+use super::visual::{RobotVisuals, Visual, VisualShape};
 use super::{check_inertial, Inertial, Joint, JointKind, JointLimits, Link, Robot, RobotSpec};
 use crate::error::{RobotError, UrdfError};
 use nalgebra::{IsometryMatrix3, Matrix3, Point3, Rotation3, Translation3, Unit, Vector3};
@@ -123,10 +131,23 @@ impl UrdfInertial {
     }
 }
 
+/// `<visual>` of a link, in the link frame: a primitive, or a mesh (or other geometry) that is
+/// not drawn.
+#[derive(Clone, Copy, Debug)]
+enum UrdfVisual {
+    Primitive {
+        origin: IsometryMatrix3<f64>,
+        shape: VisualShape,
+        rgba: Option<[f64; 4]>,
+    },
+    Undrawn,
+}
+
 #[derive(Clone, Debug)]
 struct UrdfLink {
     name: String,
     inertial: Option<UrdfInertial>,
+    visuals: Vec<UrdfVisual>,
 }
 
 #[derive(Clone, Debug)]
@@ -252,6 +273,121 @@ fn rpy_rotation(roll: f64, pitch: f64, yaw: f64) -> Rotation3<f64> {
         * Rotation3::from_axis_angle(&Vector3::x_axis(), roll)
 }
 
+/// `<color rgba>` of a `<material>`: 4 numbers in `0..=1`.
+fn colour(
+    material: roxmltree::Node<'_, '_>,
+    element: &dyn Fn() -> String,
+) -> Result<Option<[f64; 4]>, UrdfError> {
+    let Some(node) = child(material, "color") else {
+        return Ok(None);
+    };
+    let element = || format!("{} <color>", element());
+    let text = attribute(node, &element, "rgba")?;
+    let values: Option<Vec<f64>> = text
+        .split_whitespace()
+        .map(|s| s.parse::<f64>().ok().filter(|v| (0.0..=1.0).contains(v)))
+        .collect();
+    values
+        .and_then(|v| <[f64; 4]>::try_from(v).ok())
+        .map(Some)
+        .ok_or_else(|| UrdfError::BadNumber {
+            element: element(),
+            attribute: "rgba",
+            text: text.to_string(),
+            expected: "4 numbers in 0..1",
+        })
+}
+
+/// A dimension of a primitive: a positive finite number.
+fn dimension(
+    node: roxmltree::Node<'_, '_>,
+    element: &dyn Fn() -> String,
+    name: &'static str,
+) -> Result<f64, UrdfError> {
+    let v = number(node, element, name, None)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(UrdfError::BadNumber {
+            element: element(),
+            attribute: name,
+            text: node.attribute(name).unwrap_or_default().to_string(),
+            expected: "a positive number",
+        })
+    }
+}
+
+/// The `<visual>` elements of a link; `materials` are the top-level named colours.
+fn parse_visuals(
+    node: roxmltree::Node<'_, '_>,
+    link: &str,
+    materials: &[(String, [f64; 4])],
+) -> Result<Vec<UrdfVisual>, UrdfError> {
+    let mut out = Vec::new();
+    for (k, visual) in children(node, "visual").enumerate() {
+        let element = || format!("link {link:?} <visual> {}", k + 1);
+        let geometry = child(visual, "geometry").ok_or_else(|| UrdfError::MissingElement {
+            element: element(),
+            child: "geometry",
+        })?;
+        let Some(shape_node) = geometry.children().find(|n| n.is_element()) else {
+            return Err(UrdfError::MissingElement {
+                element: format!("{} <geometry>", element()),
+                child: "box, cylinder, sphere or mesh",
+            });
+        };
+        let tag = shape_node.tag_name().name();
+        let shape_element = || format!("{} <{tag}>", element());
+        let shape = match tag {
+            "box" => {
+                let text = attribute(shape_node, &shape_element, "size")?;
+                let size = triple(shape_node, &shape_element, "size", [0.0; 3])?;
+                if !size.iter().all(|&d| d > 0.0) {
+                    return Err(UrdfError::BadNumber {
+                        element: shape_element(),
+                        attribute: "size",
+                        text: text.to_string(),
+                        expected: "3 positive numbers",
+                    });
+                }
+                VisualShape::Box { size }
+            }
+            "cylinder" => VisualShape::Cylinder {
+                radius: dimension(shape_node, &shape_element, "radius")?,
+                length: dimension(shape_node, &shape_element, "length")?,
+            },
+            "sphere" => VisualShape::Sphere {
+                radius: dimension(shape_node, &shape_element, "radius")?,
+            },
+            _ => {
+                out.push(UrdfVisual::Undrawn);
+                continue;
+            }
+        };
+        let rgba = match child(visual, "material") {
+            Some(material) => {
+                let material_element = || format!("{} <material>", element());
+                match colour(material, &material_element)? {
+                    Some(c) => Some(c),
+                    None => material.attribute("name").and_then(|name| {
+                        materials
+                            .iter()
+                            .find(|(n, _)| n == name)
+                            .map(|&(_, c)| c)
+                    }),
+                }
+            }
+            None => None,
+        };
+        out.push(UrdfVisual::Primitive {
+            origin: origin(visual, &element)?,
+            shape,
+            rgba,
+        });
+    }
+    Ok(out)
+}
+
 fn parse_inertial(
     node: roxmltree::Node<'_, '_>,
     link: &str,
@@ -299,6 +435,14 @@ impl UrdfTree {
         }
         let name = attribute(robot, &|| "<robot>".to_string(), "name")?.to_string();
 
+        let mut materials: Vec<(String, [f64; 4])> = Vec::new();
+        for node in children(robot, "material") {
+            let name = attribute(node, &|| "a top-level <material>".to_string(), "name")?;
+            if let Some(c) = colour(node, &|| format!("material {name:?}"))? {
+                materials.push((name.to_string(), c));
+            }
+        }
+
         let mut links: Vec<UrdfLink> = Vec::new();
         for node in children(robot, "link") {
             let link_name = attribute(node, &|| "a <link>".to_string(), "name")?;
@@ -308,6 +452,7 @@ impl UrdfTree {
             links.push(UrdfLink {
                 name: link_name.to_string(),
                 inertial: parse_inertial(node, link_name)?,
+                visuals: parse_visuals(node, link_name, &materials)?,
             });
         }
         let find_link = |joint: &str, link: &str| {
@@ -609,7 +754,33 @@ impl UrdfTree {
             });
         }
 
-        Robot::new(RobotSpec {
+        let mut visuals = RobotVisuals {
+            links: vec![Vec::new(); n + 1],
+            undrawn: 0,
+        };
+        let mut any_visual = false;
+        for (body, body_parts) in parts.iter().enumerate() {
+            for &(link, pose) in body_parts {
+                for visual in &self.links[link].visuals {
+                    any_visual = true;
+                    match *visual {
+                        UrdfVisual::Primitive {
+                            origin,
+                            shape,
+                            rgba,
+                        } => visuals.links[body].push(Visual {
+                            link: self.links[link].name.clone(),
+                            origin: pose * origin,
+                            shape,
+                            rgba,
+                        }),
+                        UrdfVisual::Undrawn => visuals.undrawn += 1,
+                    }
+                }
+            }
+        }
+
+        let robot = Robot::new(RobotSpec {
             name: self.name.clone(),
             source: format!(
                 "URDF robot {:?}, chain {} -> {}",
@@ -619,7 +790,12 @@ impl UrdfTree {
             joints,
             links,
             tool: pending,
-        })
+        })?;
+        if any_visual {
+            robot.with_visuals(visuals)
+        } else {
+            Ok(robot)
+        }
     }
 
     /// The inertials of `parts` (links with their poses in the body frame) combined into one,
