@@ -3,9 +3,11 @@
 // drawn (pixel variance above a threshold), the drawn tool sits at the trajectory's FK position
 // at t = 0 and at the end (to 1e-6 m), and moving the time slider moves the arm.
 //
-// Usage: node report-test.mjs SCREENSHOT_DIR REPORT.html[:CSV] ...
+// Usage: node report-test.mjs SCREENSHOT_DIR REPORT.html[:CSV[:VISUALS]] ...
 // With `:CSV` (a trajectory CSV with columns t, q..., x, y, z, ...), the tool's first and last
-// positions are also checked against that file's x, y, z. Prints "N passed, N failed".
+// positions are also checked against that file's x, y, z. With `:VISUALS` (a number), the page
+// must draw that many URDF visuals, each at the position the CLI computed by FK at t = 0 and
+// at the end (to 1e-6 m), and hiding them must change the picture. Prints "N passed, N failed".
 import { chromium } from 'playwright-core';
 import { readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { inflateSync } from 'node:zlib';
@@ -133,7 +135,8 @@ const check = (name, ok, detail) => {
 
 try {
   for (const spec of reports) {
-    const [file, csv] = spec.split(':');
+    const [file, csv, visualSpec] = spec.split(':');
+    const expectedVisuals = visualSpec === undefined ? 0 : Number(visualSpec);
     const label = basename(file);
     const started = Date.now();
     const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, offline: true });
@@ -186,6 +189,33 @@ try {
       const d1 = distance(ends.drawn1, c1);
       check(`${label}: drawn tool at t = 0 is the CSV's tool position`, d0 <= TOLERANCE, `${d0.toExponential(2)} m`);
       check(`${label}: drawn tool at t = T is the CSV's tool position`, d1 <= TOLERANCE, `${d1.toExponential(2)} m`);
+    }
+
+    // URDF visuals: as many as expected, each drawn where FK puts it, and visible.
+    const vis = await page.evaluate(() => {
+      const g = window.geotraj;
+      g.setTime(0);
+      const drawn0 = g.visualPointsDrawn();
+      g.setTime(g.duration);
+      const drawn1 = g.visualPointsDrawn();
+      return { count: g.visualCount, drawn0, drawn1, data0: g.visualPointsData(0), data1: g.visualPointsData(1) };
+    });
+    check(`${label}: ${expectedVisuals} URDF visuals drawn`, vis.count === expectedVisuals && vis.data0.length === expectedVisuals, `${vis.count} meshes, ${vis.data0.length} in the data`);
+    if (expectedVisuals > 0) {
+      const worst = (drawn, want) => Math.max(...drawn.map((p, k) => (want[k] ? distance(p, want[k]) : Infinity)));
+      const v0 = worst(vis.drawn0, vis.data0);
+      const v1 = worst(vis.drawn1, vis.data1);
+      check(`${label}: drawn visuals at t = 0 are at their FK positions`, v0 <= TOLERANCE, `worst ${v0.toExponential(2)} m`);
+      check(`${label}: drawn visuals at t = T are at their FK positions`, v1 <= TOLERANCE, `worst ${v1.toExponential(2)} m`);
+      const moved = Math.max(...vis.drawn0.map((p, k) => distance(p, vis.drawn1[k])));
+      check(`${label}: the visuals move with the arm`, moved > 1e-3, `${(moved * 1e3).toFixed(1)} mm`);
+      await page.evaluate(() => window.geotraj.setTime(0));
+      const withVisuals = decodePng(await canvas.screenshot());
+      await page.evaluate(() => window.geotraj.showVisuals(false));
+      const without = decodePng(await canvas.screenshot());
+      await page.evaluate(() => window.geotraj.showVisuals(true));
+      const changed = changedFraction(withVisuals, without);
+      check(`${label}: the visuals are in the picture`, changed > 0.005, `${(changed * 100).toFixed(2)} % of pixels`);
     }
 
     // The slider, as a person moves it: to the start, then to the middle.

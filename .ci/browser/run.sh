@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The HTML report in headless Chromium (issue 24): the paper's report, a 7-joint URDF arm's plan
-# and a four-method comparison, each opened from disk with the network refused and checked by
-# report-test.mjs. Usage: run.sh GEOTRAJ_BINARY [SCREENSHOT_DIR]
+# The HTML report in headless Chromium (issue 24): the paper's report, a 7-joint URDF arm's plan,
+# a four-method comparison and a URDF arm drawn with primitive visuals, each opened from disk
+# with the network refused and checked by report-test.mjs. Usage: run.sh GEOTRAJ_BINARY [SCREENSHOT_DIR]
 set -euo pipefail
 bin=$(realpath "$1")
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,7 +21,11 @@ shots=${2:-$work/shots}
     --out "$work/panda.csv" --report "$work/panda.html" >/dev/null
 "$bin" compare --robot ur5 --from 0,-1.2,1.5,-1.8,-1.57,0 --to 0.6,-1.0,1.3,-1.9,-1.57,0.3 \
     --duration 2 --rate 200 --out "$work/compare" --report "$work/compare.html" >/dev/null
+"$bin" plan --robot "$repo/crates/geotraj/tests/data/robots/primitives.urdf" --tip tool0 \
+    --from 0,0,0 --to 1.2,-0.8,0.08 --rate 100 \
+    --out "$work/primitives.csv" --report "$work/primitives.html" >/dev/null
 node "$work/report-test.mjs" "$shots" \
     "$work/paper/report.html:$work/paper/trajectory.csv" \
     "$work/panda.html:$work/panda.csv" \
-    "$work/compare.html"
+    "$work/compare.html" \
+    "$work/primitives.html:$work/primitives.csv:7"

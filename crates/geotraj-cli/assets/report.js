@@ -6,7 +6,10 @@
 // `window.geotraj` exposes the state for tests: `ready`, `duration`, `frames`, `setTime(t)`,
 // `time()`, `setMethod(i)`, `method()`, `toolPositionDrawn()` (the drawn tool frame's world
 // position, read from the scene graph), `toolPositionData(i)` (frame i's FK position) and
-// `frameTime(i)`.
+// `frameTime(i)`; for a robot with visuals, `visualPointsDrawn()` (each visual mesh's surface
+// point, taken from its geometry's bounding box, in world coordinates from the scene graph) and
+// `visualPointsData(end)` (the same points computed by FK in the CLI, at the first frame for
+// end = 0 and the last for end = 1), and `showVisuals(on)`.
 (function () {
   'use strict';
   const data = JSON.parse(document.getElementById('geotraj-data').textContent);
@@ -23,14 +26,23 @@
 
   // ---------- Page text: title, facts, summary, joint table, legend ----------
   $('title').textContent = data.title;
+  const visuals = data.robot.visuals || [];
+  const undrawn = data.robot.undrawn_visuals || 0;
+  function visualsFact() {
+    if (visuals.length === 0 && undrawn === 0) return null;
+    const drawn = visuals.length + ' drawn (boxes, cylinders, spheres)';
+    return undrawn > 0 ? drawn + '; ' + undrawn + ' mesh visuals not drawn' : drawn;
+  }
   const facts = [
     ['robot', data.robot.name + ' (' + data.robot.joints.length + ' joints; ' + data.robot.source + ')'],
     ['metric', data.metric],
     ['limits', data.limits],
     ['duration', fmt(data.duration, 3) + ' s'],
+    ['visuals', visualsFact()],
     ['methods', methods.map((x) => x.name).join(', ')],
   ];
   for (const [k, v] of facts) {
+    if (v === null) continue;
     const span = document.createElement('span');
     const b = document.createElement('b');
     b.textContent = k + ': ';
@@ -80,6 +92,8 @@
   legendItem(null, 'straight line between the end positions', 'dashed');
   legendItem('#e8a33d', 'joint axes');
   legendItem('linear-gradient(90deg, #e33 0 33%, #3b3 33% 66%, #36e 66%)', 'tool frame x, y, z');
+  if (visuals.length > 0) legendItem('#b8c2d6', 'URDF visuals (' + visuals.length + ' boxes, cylinders, spheres)');
+  if (undrawn > 0) legendItem(null, undrawn + ' mesh visual' + (undrawn === 1 ? ' is' : 's are') + ' not drawn', 'note');
 
   for (const i of drawable) {
     const opt = document.createElement('option');
@@ -131,6 +145,7 @@
   for (const i of drawable) {
     for (const f of m(i).frames) for (const p of f.points) box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
   }
+  for (const v of visuals) for (const c of v.check) if (c) for (const p of c) box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
   if (box.isEmpty()) box.set(new THREE.Vector3(-0.5, -0.5, 0), new THREE.Vector3(0.5, 0.5, 1));
   const centre = box.getCenter(new THREE.Vector3());
   const size = Math.max(box.getSize(new THREE.Vector3()).length(), 0.1);
@@ -189,6 +204,35 @@
   const base = new THREE.Mesh(new THREE.CylinderGeometry(radius * 4, radius * 4, radius, 32), jointMaterial);
   base.rotation.x = Math.PI / 2;
   arm.add(base);
+
+  // URDF visuals: a group per link, posed at each frame from `frame.links`, holding that link's
+  // shapes at their origins. A URDF cylinder's axis is its z; three.js builds cylinders about y.
+  const linkGroups = [];
+  const visualMeshes = [];
+  if (visuals.length > 0) {
+    for (let k = 0; k <= dof; k++) {
+      const g = new THREE.Group();
+      scene.add(g);
+      linkGroups.push(g);
+    }
+    for (const v of visuals) {
+      let geometry;
+      if (v.shape === 'box') geometry = new THREE.BoxGeometry(v.size[0], v.size[1], v.size[2]);
+      else if (v.shape === 'cylinder') geometry = new THREE.CylinderGeometry(v.size[0], v.size[1], v.size[2], 32).rotateX(Math.PI / 2);
+      else geometry = new THREE.SphereGeometry(v.size[0], 32, 20);
+      geometry.computeBoundingBox();
+      const material = new THREE.MeshStandardMaterial({
+        color: v.colour || '#b8c2d6', metalness: 0.1, roughness: 0.6,
+        transparent: v.opacity < 1, opacity: v.opacity,
+      });
+      const mesh = new THREE.Mesh(geometry, material);
+      mesh.name = v.name;
+      mesh.position.set(...v.origin.p);
+      mesh.quaternion.set(v.origin.q[1], v.origin.q[2], v.origin.q[3], v.origin.q[0]);
+      linkGroups[v.link].add(mesh);
+      visualMeshes.push({ mesh, shape: v.shape });
+    }
+  }
 
   const tool = new THREE.Group();
   tool.name = 'tool';
@@ -273,6 +317,17 @@
         const half = radius * 1.6;
         placeCylinder(axes[j], [o[0] - ax[0] * half, o[1] - ax[1] * half, o[2] - ax[2] * half],
           [o[0] + ax[0] * half, o[1] + ax[1] * half, o[2] + ax[2] * half], radius * 1.25);
+      }
+      if (f0.links) {
+        for (let n = 0; n < linkGroups.length; n++) {
+          const a = f0.links[n];
+          const b = f1.links[n];
+          linkGroups[n].position.set(...lerp3(a.p, b.p, w));
+          const qa = new THREE.Quaternion(a.q[1], a.q[2], a.q[3], a.q[0]);
+          if (w !== 0) qa.slerp(new THREE.Quaternion(b.q[1], b.q[2], b.q[3], b.q[0]), w);
+          linkGroups[n].quaternion.copy(qa);
+          linkGroups[n].updateMatrixWorld(true);
+        }
       }
       tool.position.set(...lerp3(f0.tool_p, f1.tool_p, w));
       const q0 = quaternionOf(f0.tool_r);
@@ -485,6 +540,20 @@
     return [p.x, p.y, p.z];
   };
   api.toolPositionData = (i) => (current < 0 ? null : m(current).frames[i].tool_p.slice());
+  api.visualCount = visualMeshes.length;
+  api.visualPointsDrawn = () => visualMeshes.map(({ mesh, shape }) => {
+    // The surface point of data.rs `surface_point`, read off the drawn geometry: a box's
+    // (+x, -y, +z) corner, a cylinder's top rim at +y, a sphere's point on +x.
+    mesh.updateWorldMatrix(true, false);
+    const bb = mesh.geometry.boundingBox;
+    const p = shape === 'box' ? new THREE.Vector3(bb.max.x, bb.min.y, bb.max.z)
+      : shape === 'cylinder' ? new THREE.Vector3(0, bb.max.y, bb.max.z)
+        : new THREE.Vector3(bb.max.x, 0, 0);
+    mesh.localToWorld(p);
+    return [p.x, p.y, p.z];
+  });
+  api.showVisuals = (on) => { for (const g of linkGroups) g.visible = on; render(); };
+  api.visualPointsData = (end) => visuals.map((v) => (v.check[current] ? v.check[current][end].slice() : null));
   api.frameTime = (i) => (current < 0 ? null : m(current).frames[i].t);
 
   if (current >= 0) setMethod(current);

@@ -257,6 +257,14 @@ fn a_seven_joint_urdf_arm_gets_a_report_with_its_chain_and_limits() {
     assert_eq!(joints[3]["name"], "panda_joint4");
     assert_eq!(joints[3]["upper"].as_f64(), Some(-0.0698));
     assert_eq!(joints[3]["velocity"].as_f64(), Some(2.175));
+    // Its visuals are meshes: counted, not drawn, and no link poses are embedded for them.
+    let urdf_text = std::fs::read_to_string(PANDA).unwrap();
+    assert_eq!(
+        data["robot"]["undrawn_visuals"].as_u64(),
+        Some(urdf_text.matches("<visual").count() as u64)
+    );
+    assert!(data["robot"]["visuals"].as_array().unwrap().is_empty());
+    assert!(data["methods"][0]["frames"][0].get("links").is_none());
     let frames = data["methods"][0]["frames"].as_array().unwrap();
     // 501 samples, every second one kept (at most 301 frames).
     assert_eq!(frames.len(), 251);
@@ -274,5 +282,120 @@ fn a_seven_joint_urdf_arm_gets_a_report_with_its_chain_and_limits() {
             (0..3).all(|k| (p[k] - fk[k]).abs() < 1e-6),
             "{p:?} vs {fk:?}"
         );
+    }
+}
+
+/// The hand-written arm with primitive visuals in the library crate's `tests/data/robots/`.
+const PRIMITIVES: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../geotraj/tests/data/robots/primitives.urdf"
+);
+
+/// `q` rotating `p`, with `q = [w, x, y, z]` unit: `p + 2 w (u x p) + 2 u x (u x p)`.
+fn rotate(q: [f64; 4], p: [f64; 3]) -> [f64; 3] {
+    let u = nalgebra::Vector3::new(q[1], q[2], q[3]);
+    let p = nalgebra::Vector3::from(p);
+    let t = u.cross(&p) * 2.0;
+    let r = p + t * q[0] + u.cross(&t);
+    [r.x, r.y, r.z]
+}
+
+fn pose_of(v: &Value) -> ([f64; 3], [f64; 4]) {
+    let q = v["q"].as_array().unwrap();
+    (
+        position(&v["p"]),
+        [0, 1, 2, 3].map(|k| q[k].as_f64().unwrap()),
+    )
+}
+
+fn apply(pose: ([f64; 3], [f64; 4]), p: [f64; 3]) -> [f64; 3] {
+    let r = rotate(pose.1, p);
+    [0, 1, 2].map(|k| r[k] + pose.0[k])
+}
+
+#[test]
+fn urdf_primitive_visuals_are_embedded_with_link_poses_that_put_them_at_their_fk_positions() {
+    let dir = temp_dir("report-primitives");
+    let path = dir.join("primitives.html");
+    let (from, to) = ([0.0, 0.0, 0.0], [1.2, -0.8, 0.08]);
+    succeeds(&[
+        "plan",
+        "--robot",
+        PRIMITIVES,
+        "--tip",
+        "tool0",
+        "--from",
+        "0,0,0",
+        "--to",
+        "1.2,-0.8,0.08",
+        "--rate",
+        "100",
+        "--report",
+        path.to_str().unwrap(),
+    ]);
+    let html = std::fs::read_to_string(&path).unwrap();
+    assert_self_contained(&html);
+    let data = embedded_data(&html);
+    let visuals = data["robot"]["visuals"].as_array().unwrap();
+    assert_eq!(visuals.len(), 7);
+    assert_eq!(data["robot"]["undrawn_visuals"].as_u64(), Some(1));
+    let shapes: Vec<&str> = visuals
+        .iter()
+        .map(|v| v["shape"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        shapes,
+        ["cylinder", "box", "sphere", "cylinder", "box", "box", "sphere"]
+    );
+    assert_eq!(visuals[1]["colour"], "#334dcc");
+    assert!(visuals[3]["colour"].is_null());
+
+    let urdf = std::fs::read_to_string(PRIMITIVES).unwrap();
+    let robot = geotraj::robot::urdf::robot_from_urdf(&urdf, None, Some("tool0")).unwrap();
+    let lib: Vec<_> = robot
+        .visuals()
+        .unwrap()
+        .links
+        .iter()
+        .enumerate()
+        .flat_map(|(i, l)| l.iter().map(move |v| (i, v)))
+        .collect();
+    let frames = data["methods"][0]["frames"].as_array().unwrap();
+    for (frame, q, end) in [(&frames[0], from, 0), (&frames[frames.len() - 1], to, 1)] {
+        let links = frame["links"].as_array().unwrap();
+        assert_eq!(links.len(), 4);
+        let f = geotraj::kinematics::chain_frames(&robot, &q);
+        for (v, (link, lv)) in visuals.iter().zip(&lib) {
+            let link = *link;
+            assert_eq!(v["link"].as_u64(), Some(link as u64));
+            // The box corner / cylinder rim / sphere point, from the embedded size.
+            let s = position(&v["size"]);
+            let local = match v["shape"].as_str().unwrap() {
+                "box" => [s[0] / 2.0, -s[1] / 2.0, s[2] / 2.0],
+                "cylinder" => [0.0, s[0], s[2] / 2.0],
+                _ => [s[0], 0.0, 0.0],
+            };
+            // What the page composes: link pose, then visual origin, from the embedded data.
+            let page = apply(pose_of(&links[link]), apply(pose_of(&v["origin"]), local));
+            // The library's chain frames and visual origin.
+            let body = if link == 0 { f.base } else { f.link[link - 1] };
+            let fk = body * lv.origin * nalgebra::Point3::from(local);
+            // The check points are at the samples' q, which reach the goal to the plan's
+            // endpoint error (about 1e-10 rad here): 1e-9 m. The page's poses are rounded to
+            // 1e-9: 1e-8 m.
+            let check = position(&v["check"][0][end]);
+            for k in 0..3 {
+                assert!(
+                    (page[k] - fk[k]).abs() < 1e-8,
+                    "{}: {page:?} vs {fk:?}",
+                    v["name"]
+                );
+                assert!(
+                    (check[k] - fk[k]).abs() < 1e-9,
+                    "{}: {check:?} vs {fk:?}",
+                    v["name"]
+                );
+            }
+        }
     }
 }

@@ -46,17 +46,38 @@ fn expected_world_poses(q: [f64; 3]) -> Vec<(usize, &'static str, IsometryMatrix
     let tool = a3 * urdf_pose([0.0, 0.01, 0.1], [0.0, 0.0, 0.7]);
     vec![
         (0, "base_link", urdf_pose([0.0, 0.0, 0.05], [0.0; 3])),
-        (1, "link1", a1 * urdf_pose([0.01, 0.02, 0.15], [0.1, 0.2, 0.3])),
-        (1, "shoulder", shoulder * urdf_pose([0.0, 0.01, 0.0], [0.0; 3])),
-        (2, "link2", a2 * urdf_pose([0.0, 0.0, 0.125], [0.0, 0.4, -0.2])),
-        (2, "sensor", sensor * urdf_pose([0.01, 0.0, 0.0], [0.5, 0.0, 0.0])),
+        (
+            1,
+            "link1",
+            a1 * urdf_pose([0.01, 0.02, 0.15], [0.1, 0.2, 0.3]),
+        ),
+        (
+            1,
+            "shoulder",
+            shoulder * urdf_pose([0.0, 0.01, 0.0], [0.0; 3]),
+        ),
+        (
+            2,
+            "link2",
+            a2 * urdf_pose([0.0, 0.0, 0.125], [0.0, 0.4, -0.2]),
+        ),
+        (
+            2,
+            "sensor",
+            sensor * urdf_pose([0.01, 0.0, 0.0], [0.5, 0.0, 0.0]),
+        ),
         (3, "link3", a3 * urdf_pose([0.0, 0.0, 0.05], [0.0; 3])),
         (3, "tool0", tool * urdf_pose([0.0, 0.0, 0.01], [0.0; 3])),
     ]
 }
 
 /// World pose of `visual` of model link `link` at `q`: the chain's link pose times its origin.
-fn drawn_world_pose(robot: &Robot, link: usize, visual: &Visual, q: &[f64]) -> IsometryMatrix3<f64> {
+fn drawn_world_pose(
+    robot: &Robot,
+    link: usize,
+    visual: &Visual,
+    q: &[f64],
+) -> IsometryMatrix3<f64> {
     let f = chain_frames(robot, q);
     let body = if link == 0 { f.base } else { f.link[link - 1] };
     body * visual.origin
@@ -158,8 +179,13 @@ fn visual_world_poses_are_the_urdf_transform_products() {
             let pose = drawn_world_pose(&robot, link, visual, &q);
             let p = surface_point(&visual.shape);
             let err = (pose * p - e_pose * p).norm();
-            assert!(err < 1e-12, "{e_name} at {q:?}: surface point off by {err:e} m");
-            let rot = (pose.rotation.matrix() - e_pose.rotation.matrix()).abs().max();
+            assert!(
+                err < 1e-12,
+                "{e_name} at {q:?}: surface point off by {err:e} m"
+            );
+            let rot = (pose.rotation.matrix() - e_pose.rotation.matrix())
+                .abs()
+                .max();
             assert!(rot < 1e-12, "{e_name} at {q:?}: rotation off by {rot:e}");
         }
     }
@@ -192,7 +218,10 @@ fn mesh_only_urdfs_count_every_visual_as_undrawn() {
 fn a_urdf_without_visuals_has_none() {
     let text = r#"<robot name="r"><link name="a"/><link name="b"/>
         <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#;
-    assert!(robot_from_urdf(text, None, None).unwrap().visuals().is_none());
+    assert!(robot_from_urdf(text, None, None)
+        .unwrap()
+        .visuals()
+        .is_none());
 }
 
 /// A one-joint URDF whose child link has the visual `visual`.
@@ -232,7 +261,14 @@ fn a_zero_radius_and_a_missing_length_are_errors() {
         r#"<visual><geometry><sphere radius="0"/></geometry></visual>"#,
     ));
     assert!(
-        matches!(&e, UrdfError::BadNumber { attribute: "radius", expected: "a positive number", .. }),
+        matches!(
+            &e,
+            UrdfError::BadNumber {
+                attribute: "radius",
+                expected: "a positive number",
+                ..
+            }
+        ),
         "{e:?}"
     );
     let e = urdf_error(&with_visual(
@@ -278,7 +314,10 @@ fn with_visuals_checks_the_link_count_and_the_shapes() {
     v.links.pop();
     assert_eq!(
         robot.clone().with_visuals(v).unwrap_err(),
-        RobotError::LinkCount { joints: 3, links: 3 }
+        RobotError::LinkCount {
+            joints: 3,
+            links: 3
+        }
     );
     let mut v = visuals(&robot).clone();
     v.links[2][0].shape = VisualShape::Sphere { radius: f64::NAN };

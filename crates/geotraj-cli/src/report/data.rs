@@ -1,9 +1,13 @@
 //! The data object a report embeds: the robot, the metric and limits, the summary text, and for
-//! each method the chain's world frames at the animation frames and the chart series.
+//! each method the chain's world frames at the animation frames and the chart series. A robot
+//! with visuals (URDF boxes, cylinders, spheres) also gets its shapes and, per frame, the world
+//! pose of every link they move with.
 
 use geotraj::kinematics::chain_frames;
+use geotraj::robot::visual::{Visual, VisualShape};
 use geotraj::trajectory::{Trajectory, TrajectorySample};
 use geotraj::Robot;
+use nalgebra::{IsometryMatrix3, Point3, UnitQuaternion};
 use serde::{Deserialize, Serialize};
 
 /// Largest number of animation frames kept per method (the first and last sample always).
@@ -43,6 +47,46 @@ pub struct RobotInfo {
     pub source: String,
     /// Joints, base to tip.
     pub joints: Vec<JointInfo>,
+    /// The shapes drawn for the links (empty when the description has none).
+    #[serde(default)]
+    pub visuals: Vec<VisualInfo>,
+    /// How many visuals of the description are meshes (or other geometry), not drawn.
+    #[serde(default)]
+    pub undrawn_visuals: usize,
+}
+
+/// One shape drawn for a link.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+pub struct VisualInfo {
+    /// Index of the link it moves with (0 = base, `i` = the link joint `i` moves): its pose at
+    /// each frame is `Frame::links[link]`.
+    pub link: usize,
+    /// The description's name of the link it belongs to.
+    pub name: String,
+    /// `"box"`, `"cylinder"` (about its z axis) or `"sphere"`.
+    pub shape: String,
+    /// Box edge lengths x, y, z; cylinder `[radius, radius, length]`; sphere `[r, r, r]` (m).
+    pub size: [f64; 3],
+    /// Pose in the link frame: position (m, to 1e-9) and unit quaternion `[w, x, y, z]`
+    /// (to 1e-9).
+    pub origin: Pose,
+    /// Colour (CSS `#rrggbb`), where the description gives one.
+    pub colour: Option<String>,
+    /// Opacity in `0..=1`.
+    pub opacity: f64,
+    /// World position of [`surface_point`] of the shape at the first frame of each method
+    /// (`null` for a failed one) and at its last: what the page's drawn meshes are checked
+    /// against.
+    pub check: Vec<Option<[[f64; 3]; 2]>>,
+}
+
+/// A rigid pose: position `p` (m) and unit quaternion `q = [w, x, y, z]`.
+#[derive(Serialize, Deserialize, Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// Position (m).
+    pub p: [f64; 3],
+    /// Rotation as a unit quaternion `[w, x, y, z]`.
+    pub q: [f64; 4],
 }
 
 /// One joint's name, kind and limits (SI; `null` where a limit is absent or infinite).
@@ -91,6 +135,10 @@ pub struct Frame {
     pub tool_p: [f64; 3],
     /// Tool rotation `R = [n o a]`, row-major (to 1e-6).
     pub tool_r: [f64; 9],
+    /// World pose of each link, base first (to 1e-9), when the robot has visuals to draw;
+    /// otherwise empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub links: Vec<Pose>,
 }
 
 /// Chart series, each a list over the kept samples.
@@ -164,6 +212,99 @@ fn limit(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
+/// `pose` to 1e-9 (position in m, quaternion components), the quaternion with `w >= 0`.
+fn pose(pose: &IsometryMatrix3<f64>) -> Pose {
+    let p = pose.translation.vector;
+    let q = UnitQuaternion::from_rotation_matrix(&pose.rotation);
+    let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
+    Pose {
+        p: [nano(p.x), nano(p.y), nano(p.z)],
+        q: [q.w, q.i, q.j, q.k].map(|c| nano(sign * c)),
+    }
+}
+
+/// A point on the surface of `shape`, in its own frame: a box's `(+x, -y, +z)` corner, a
+/// cylinder's top rim at `+y`, a sphere's point on `+x`. Away from the shape's centre, it
+/// moves with the shape's rotation as well as its position.
+pub fn surface_point(shape: &VisualShape) -> Point3<f64> {
+    match *shape {
+        VisualShape::Box { size } => Point3::new(size[0] / 2.0, -size[1] / 2.0, size[2] / 2.0),
+        VisualShape::Cylinder { radius, length } => Point3::new(0.0, radius, length / 2.0),
+        VisualShape::Sphere { radius } => Point3::new(radius, 0.0, 0.0),
+    }
+}
+
+/// World pose of link `link` (0 = base) at `q`.
+fn link_pose(robot: &Robot, q: &[f64], link: usize) -> IsometryMatrix3<f64> {
+    let f = chain_frames(robot, q);
+    if link == 0 {
+        f.base
+    } else {
+        f.link[link - 1]
+    }
+}
+
+/// `[r, g, b]` in `0..=1` as CSS `#rrggbb`.
+fn css_colour(rgb: &[f64]) -> String {
+    let byte = |c: f64| (c.clamp(0.0, 1.0) * 255.0).round() as u8;
+    format!(
+        "#{:02x}{:02x}{:02x}",
+        byte(rgb[0]),
+        byte(rgb[1]),
+        byte(rgb[2])
+    )
+}
+
+/// One visual of link `link`, with its surface point's world position at the ends of each
+/// of `methods`.
+fn visual_info(robot: &Robot, link: usize, v: &Visual, methods: &[MethodInput]) -> VisualInfo {
+    let (shape, size) = match v.shape {
+        VisualShape::Box { size } => ("box", size),
+        VisualShape::Cylinder { radius, length } => ("cylinder", [radius, radius, length]),
+        VisualShape::Sphere { radius } => ("sphere", [radius; 3]),
+    };
+    let point = surface_point(&v.shape);
+    let at = |q: &[f64]| {
+        let w = link_pose(robot, q, link) * v.origin * point;
+        [w.x, w.y, w.z]
+    };
+    VisualInfo {
+        link,
+        name: v.link.clone(),
+        shape: shape.to_string(),
+        size,
+        origin: pose(&v.origin),
+        colour: v.rgba.map(|c| css_colour(&c[..3])),
+        opacity: v.rgba.map_or(1.0, |c| c[3]),
+        check: methods
+            .iter()
+            .map(|m| match &m.trajectory {
+                Ok(t) if !t.samples.is_empty() => {
+                    Some([at(&t.samples[0].q), at(&t.samples[t.samples.len() - 1].q)])
+                }
+                _ => None,
+            })
+            .collect(),
+    }
+}
+
+/// The robot's name, source, joints and visuals, the visuals checked at the ends of each of
+/// `methods`.
+pub fn robot_info_with_visuals(robot: &Robot, methods: &[MethodInput]) -> RobotInfo {
+    let mut info = robot_info(robot);
+    if let Some(v) = robot.visuals() {
+        info.visuals = v
+            .links
+            .iter()
+            .enumerate()
+            .flat_map(|(link, list)| list.iter().map(move |x| (link, x)))
+            .map(|(link, x)| visual_info(robot, link, x, methods))
+            .collect();
+        info.undrawn_visuals = v.undrawn;
+    }
+    info
+}
+
 /// The robot's name, source and joints.
 pub fn robot_info(robot: &Robot) -> RobotInfo {
     RobotInfo {
@@ -181,10 +322,13 @@ pub fn robot_info(robot: &Robot) -> RobotInfo {
                 effort: j.limits.effort.and_then(limit),
             })
             .collect(),
+        visuals: Vec::new(),
+        undrawn_visuals: 0,
     }
 }
 
-/// The chain's frame at one sample, by `chain_frames` of its `q`.
+/// The chain's frame at one sample, by `chain_frames` of its `q`; with the links' world poses
+/// when the robot has visuals to draw.
 pub fn frame(robot: &Robot, s: &TrajectorySample) -> Frame {
     let f = chain_frames(robot, &s.q);
     let v = |p: nalgebra::Vector3<f64>| [micro(p.x), micro(p.y), micro(p.z)];
@@ -214,6 +358,14 @@ pub fn frame(robot: &Robot, s: &TrajectorySample) -> Frame {
             .collect(),
         tool_p,
         tool_r,
+        links: if robot.visuals().is_some_and(|v| v.count() > 0) {
+            std::iter::once(&f.base)
+                .chain(&f.link[..f.dof()])
+                .map(pose)
+                .collect()
+        } else {
+            Vec::new()
+        },
     }
 }
 

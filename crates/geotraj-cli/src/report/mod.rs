@@ -9,7 +9,7 @@ pub mod data;
 
 use crate::commands::compare::Comparison;
 use crate::error::CliError;
-use data::{method_data, robot_info, ReportData};
+use data::{method_data, robot_info_with_visuals, ReportData};
 use geotraj::planner::{LimitPolicy, Plan, Planner};
 use geotraj::Robot;
 use std::path::Path;
@@ -55,7 +55,7 @@ pub fn report_data(input: &ReportInput) -> ReportData {
         .fold(0.0, f64::max);
     ReportData {
         title: input.title.clone(),
-        robot: robot_info(input.robot),
+        robot: robot_info_with_visuals(input.robot, &input.methods),
         metric: input.metric.clone(),
         limits: input.limits.clone(),
         summary: input.summary.clone(),

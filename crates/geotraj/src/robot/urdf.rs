@@ -370,10 +370,7 @@ fn parse_visuals(
                 match colour(material, &material_element)? {
                     Some(c) => Some(c),
                     None => material.attribute("name").and_then(|name| {
-                        materials
-                            .iter()
-                            .find(|(n, _)| n == name)
-                            .map(|&(_, c)| c)
+                        materials.iter().find(|(n, _)| n == name).map(|&(_, c)| c)
                     }),
                 }
             }

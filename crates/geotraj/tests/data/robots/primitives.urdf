@@ -89,7 +89,7 @@
     <child link="link3"/>
     <origin xyz="0 0 0.25" rpy="0 0 0.5"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.05" upper="0.1" velocity="0.5" effort="100"/>
+    <limit lower="-0.1" upper="0.1" velocity="0.5" effort="100"/>
   </joint>
   <link name="link3">
     <inertial>
