@@ -1,14 +1,22 @@
-// Opens geotraj HTML reports in headless Chromium with every network request refused, and
+// Opens geotraj HTML reports in Chromium or Firefox with every network request refused, and
 // checks what a person would see: the page loads without console errors, the 3D canvas is
 // drawn (pixel variance above a threshold), the drawn tool sits at the trajectory's FK position
 // at t = 0 and at the end (to 1e-6 m), and moving the time slider moves the arm.
 //
-// Usage: node report-test.mjs SCREENSHOT_DIR REPORT.html[:CSV[:VISUALS]] ...
+// Usage: node report-test.mjs [--browser chromium|firefox] SCREENSHOT_DIR REPORT.html[:CSV[:VISUALS]] ...
 // With `:CSV` (a trajectory CSV with columns t, q..., x, y, z, ...), the tool's first and last
 // positions are also checked against that file's x, y, z. With `:VISUALS` (a number), the page
 // must draw that many URDF visuals, each at the position the CLI computed by FK at t = 0 and
 // at the end (to 1e-6 m), and hiding them must change the picture. Prints "N passed, N failed".
+//
+// Chromium (default) is driven by playwright-core over CDP, headless, with SwiftShader's
+// software WebGL. Firefox (`--browser firefox`, Debian's firefox-esr) is driven by
+// puppeteer-core over WebDriver BiDi; headless Firefox on Linux creates no WebGL context
+// (Mozilla bug 1375585), so it runs with a window on a virtual X display (run.sh starts it
+// under xvfb-run) and draws with Mesa's llvmpipe. Both run the same checks, through the small
+// driver objects below.
 import { chromium } from 'playwright-core';
+import puppeteer from 'puppeteer-core';
 import { readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { inflateSync } from 'node:zlib';
 import { basename, resolve } from 'node:path';
@@ -108,24 +116,122 @@ function csvEnds(path) {
 
 const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
-const [shotDir, ...reports] = process.argv.slice(2);
-if (!shotDir || reports.length === 0) {
-  console.error('usage: node report-test.mjs SCREENSHOT_DIR REPORT.html[:CSV] ...');
+let args = process.argv.slice(2);
+let browserName = 'chromium';
+if (args[0] === '--browser') {
+  browserName = args[1];
+  args = args.slice(2);
+}
+const [shotDir, ...reports] = args;
+if (!shotDir || reports.length === 0 || !['chromium', 'firefox'].includes(browserName)) {
+  console.error('usage: node report-test.mjs [--browser chromium|firefox] SCREENSHOT_DIR REPORT.html[:CSV[:VISUALS]] ...');
   process.exit(2);
 }
 mkdirSync(shotDir, { recursive: true });
+const VIEWPORT = { width: 1400, height: 1000 };
+const nextFrames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: [
-    '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    // Software WebGL (SwiftShader): the machine has no GPU.
-    '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    // No host resolves: nothing off this file could load even if a request got through.
-    '--host-resolver-rules=MAP * ~NOTFOUND',
-  ],
-});
+/** Chromium by playwright-core: a page per report in an offline context. */
+async function chromiumDriver() {
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    args: [
+      '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      // Software WebGL (SwiftShader): the machine has no GPU.
+      '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+      // No host resolves: nothing off this file could load even if a request got through.
+      '--host-resolver-rules=MAP * ~NOTFOUND',
+    ],
+  });
+  return {
+    name: `chromium ${browser.version()}`,
+    close: () => browser.close(),
+    async open(url, errors, requests) {
+      const context = await browser.newContext({ viewport: VIEWPORT, offline: true });
+      const page = await context.newPage();
+      page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+      page.on('pageerror', (e) => errors.push(String(e)));
+      await page.route('**/*', (route) => {
+        const u = route.request().url();
+        if (u === url) return route.continue();
+        requests.push(u);
+        return route.abort();
+      });
+      await page.goto(url);
+      const canvas = page.locator('#view canvas');
+      return {
+        evaluate: (fn, arg) => page.evaluate(fn, arg),
+        waitFor: (fn, timeout) => page.waitForFunction(fn, null, { timeout }).then(() => true, () => false),
+        canvasShot: () => canvas.screenshot(),
+        pageShot: (path) => page.screenshot({ path, fullPage: true }),
+        setSlider: (value) => page.locator('#slider').fill(value),
+        press: (key) => page.keyboard.press(key),
+        hover: (selector) => page.locator(selector).first().hover(),
+        close: () => context.close(),
+      };
+    },
+  };
+}
+
+/** Firefox (firefox-esr) by puppeteer-core over WebDriver BiDi, every proxy set to a closed
+ * local port so that no request could leave the machine, and each request seen counted. */
+async function firefoxDriver() {
+  const dead = { host: '127.0.0.1', port: 9 };
+  const browser = await puppeteer.launch({
+    browser: 'firefox',
+    protocol: 'webDriverBiDi',
+    executablePath: process.env.FIREFOX || '/usr/bin/firefox-esr',
+    headless: false,
+    extraPrefsFirefox: {
+      'network.proxy.type': 1,
+      'network.proxy.http': dead.host, 'network.proxy.http_port': dead.port,
+      'network.proxy.ssl': dead.host, 'network.proxy.ssl_port': dead.port,
+      'network.proxy.socks': dead.host, 'network.proxy.socks_port': dead.port,
+      'network.proxy.no_proxies_on': '',
+      'network.proxy.allow_hijacking_localhost': true,
+      'network.dns.disablePrefetch': true,
+      'network.prefetch-next': false,
+      'browser.safebrowsing.malware.enabled': false,
+      'browser.safebrowsing.phishing.enabled': false,
+      'app.update.enabled': false,
+    },
+  });
+  const version = await browser.version();
+  return {
+    name: version,
+    close: () => browser.close(),
+    async open(url, errors, requests) {
+      const page = await browser.newPage();
+      await page.setViewport(VIEWPORT);
+      page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+      page.on('pageerror', (e) => errors.push(String(e)));
+      page.on('request', (req) => { if (req.url() !== url) requests.push(req.url()); });
+      await page.goto(url);
+      const shot = async (el) => Buffer.from(await el.screenshot());
+      return {
+        evaluate: (fn, arg) => page.evaluate(fn, arg),
+        waitFor: (fn, timeout) => page.waitForFunction(fn, { timeout }).then(() => true, () => false),
+        canvasShot: async () => shot(await page.$('#view canvas')),
+        pageShot: async (path) => writeFileSync(path, Buffer.from(await page.screenshot({ fullPage: true }))),
+        // What playwright's fill does for a range input: set the value, fire input.
+        setSlider: (value) => page.$eval('#slider', (el, v) => {
+          el.focus();
+          el.value = v;
+          el.dispatchEvent(new Event('input', { bubbles: true }));
+          el.dispatchEvent(new Event('change', { bubbles: true }));
+        }, value),
+        // Over BiDi, puppeteer names the space bar by its character.
+        press: (key) => page.keyboard.press(key === 'Space' ? ' ' : key),
+        hover: (selector) => page.hover(selector),
+        close: () => page.close(),
+      };
+    },
+  };
+}
+
+const driver = browserName === 'firefox' ? await firefoxDriver() : await chromiumDriver();
+console.log(`     browser: ${driver.name}`);
 let passed = 0;
 let failed = 0;
 const check = (name, ok, detail) => {
@@ -139,32 +245,21 @@ try {
     const expectedVisuals = visualSpec === undefined ? 0 : Number(visualSpec);
     const label = basename(file);
     const started = Date.now();
-    const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, offline: true });
-    const page = await context.newPage();
     const errors = [];
     const requests = [];
-    page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
     const url = pathToFileURL(resolve(file)).href;
-    await page.route('**/*', (route) => {
-      const u = route.request().url();
-      if (u === url) return route.continue();
-      requests.push(u);
-      return route.abort();
-    });
-    await page.goto(url);
-    const ready = await page.waitForFunction(() => window.geotraj && window.geotraj.ready, null, { timeout: 30000 })
-      .then(() => true, () => false);
+    const page = await driver.open(url, errors, requests);
+    const ready = await page.waitFor(() => window.geotraj && window.geotraj.ready, 30000);
     check(`${label}: window.geotraj.ready`, ready);
     if (!ready) {
       check(`${label}: no console errors`, errors.length === 0, errors.join(' | '));
-      await context.close();
+      await page.close();
       continue;
     }
-    const canvas = page.locator('#view canvas');
+    const canvas = { screenshot: () => page.canvasShot() };
     const shot0 = await canvas.screenshot();
     writeFileSync(`${shotDir}/${label}.t0.png`, shot0);
-    await page.screenshot({ path: `${shotDir}/${label}.png`, fullPage: true });
+    await page.pageShot(`${shotDir}/${label}.png`);
     const png0 = decodePng(shot0);
     const variance = greyVariance(png0);
     check(`${label}: the 3D canvas is drawn (grey variance ${variance.toFixed(1)} > ${MIN_VARIANCE})`, variance > MIN_VARIANCE);
@@ -219,13 +314,12 @@ try {
     }
 
     // The slider, as a person moves it: to the start, then to the middle.
-    const slider = page.locator('#slider');
-    await slider.fill('0');
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.setSlider('0');
+    await page.evaluate(nextFrames);
     const before = await page.evaluate(() => window.geotraj.toolPositionDrawn());
     const canvasBefore = decodePng(await canvas.screenshot());
-    await slider.fill(String(ends.duration / 2));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await page.setSlider(String(ends.duration / 2));
+    await page.evaluate(nextFrames);
     const after = await page.evaluate(() => ({ p: window.geotraj.toolPositionDrawn(), t: window.geotraj.time() }));
     const shotMid = await canvas.screenshot();
     writeFileSync(`${shotDir}/${label}.mid.png`, shotMid);
@@ -237,29 +331,29 @@ try {
 
     // Space plays: the time advances by itself.
     await page.evaluate(() => window.geotraj.setTime(0));
-    await page.keyboard.press('Space');
-    await page.waitForTimeout(400);
-    await page.keyboard.press('Space');
+    await page.press('Space');
+    await new Promise((r) => setTimeout(r, 400));
+    await page.press('Space');
     const played = await page.evaluate(() => window.geotraj.time());
     check(`${label}: space plays and pauses`, played > 0 && played < ends.duration, `t = ${played.toFixed(3)} s`);
-    await page.keyboard.press('ArrowRight');
+    await page.press('ArrowRight');
     const stepped = await page.evaluate(() => window.geotraj.time());
     check(`${label}: an arrow steps forward`, stepped > played, `t = ${stepped.toFixed(3)} s`);
 
-    const charts = await page.locator('.chart canvas').count();
+    const charts = await page.evaluate(() => document.querySelectorAll('.chart canvas').length);
     check(`${label}: charts drawn`, charts >= 2, `${charts} chart canvases`);
     // Hovering a chart shows the values under the cursor in its legend.
-    await page.locator('.chart .u-over').first().hover();
-    const shown = await page.locator('.chart').first().locator('.u-legend .u-value').allTextContents();
+    await page.hover('.chart .u-over');
+    const shown = await page.evaluate(() => [...document.querySelector('.chart').querySelectorAll('.u-legend .u-value')].map((e) => e.textContent));
     const numbers = shown.filter((v) => Number.isFinite(Number(v)));
     check(`${label}: hovering a chart shows values`, numbers.length >= 2, shown.join(', '));
     check(`${label}: no console errors`, errors.length === 0, errors.join(' | '));
     check(`${label}: no network request`, requests.length === 0, requests.join(' '));
     console.log(`     ${label}: ${((Date.now() - started) / 1000).toFixed(1)} s`);
-    await context.close();
+    await page.close();
   }
 } finally {
-  await browser.close();
+  await driver.close();
 }
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

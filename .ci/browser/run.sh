@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
-# The HTML report in headless Chromium (issue 24): the paper's report, a 7-joint URDF arm's plan,
-# a four-method comparison and a URDF arm drawn with primitive visuals, each opened from disk
-# with the network refused and checked by report-test.mjs. Usage: run.sh GEOTRAJ_BINARY [SCREENSHOT_DIR]
+# The HTML report in a browser (issue 24): the paper's report, a 7-joint URDF arm's plan, a
+# four-method comparison and a URDF arm drawn with primitive visuals, each opened from disk with
+# the network refused and checked by report-test.mjs, first in headless Chromium, then in
+# Firefox (Debian's firefox-esr). Firefox creates no WebGL context when headless on Linux, so it
+# runs with its window on a virtual X display (xvfb-run), drawing with Mesa's software renderer.
+# Usage: run.sh GEOTRAJ_BINARY [SCREENSHOT_DIR]
 set -euo pipefail
 bin=$(realpath "$1")
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
-if [ ! -x /usr/bin/chromium ]; then
+missing=()
+[ -x /usr/bin/chromium ] || missing+=(chromium)
+[ -x /usr/bin/firefox-esr ] || missing+=(firefox-esr)
+command -v xvfb-run >/dev/null || missing+=(xvfb xauth)
+if [ ${#missing[@]} -gt 0 ]; then
     apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -24,8 +31,12 @@ shots=${2:-$work/shots}
 "$bin" plan --robot "$repo/crates/geotraj/tests/data/robots/primitives.urdf" --tip tool0 \
     --from 0,0,0 --to 1.2,-0.8,0.08 --rate 100 \
     --out "$work/primitives.csv" --report "$work/primitives.html" >/dev/null
-node "$work/report-test.mjs" "$shots" \
-    "$work/paper/report.html:$work/paper/trajectory.csv" \
-    "$work/panda.html:$work/panda.csv" \
-    "$work/compare.html" \
+reports=(
+    "$work/paper/report.html:$work/paper/trajectory.csv"
+    "$work/panda.html:$work/panda.csv"
+    "$work/compare.html"
     "$work/primitives.html:$work/primitives.csv:7"
+)
+node "$work/report-test.mjs" --browser chromium "$shots/chromium" "${reports[@]}"
+xvfb-run --auto-servernum --server-args="-screen 0 1600x1200x24" \
+    node "$work/report-test.mjs" --browser firefox "$shots/firefox" "${reports[@]}"
