@@ -91,6 +91,34 @@ pub enum CliError {
     /// Writing a plot failed.
     #[error("plot: {0}")]
     Plot(String),
+    /// A trajectory file larger than the free space where it goes, refused before sampling.
+    #[error(
+        "{target}: the trajectory would take about {} ({samples} samples of about {:.0} bytes \
+         each), more than the {} free there; lower --rate or --duration, or write elsewhere",
+        byte_size(*bytes),
+        *bytes as f64 / *samples as f64,
+        byte_size(*available)
+    )]
+    OutputTooLarge {
+        /// The file (or "stdout").
+        target: String,
+        /// Estimated size (bytes).
+        bytes: u64,
+        /// Number of samples.
+        samples: usize,
+        /// Free space for an unprivileged user on the file's filesystem (bytes).
+        available: u64,
+    },
+}
+
+/// `bytes` in bytes and in the largest decimal unit that keeps it at least 1: "7.0 GB
+/// (7000000000 bytes)".
+pub fn byte_size(bytes: u64) -> String {
+    let units = [(1e12, "TB"), (1e9, "GB"), (1e6, "MB"), (1e3, "kB")];
+    match units.iter().find(|(scale, _)| bytes as f64 >= *scale) {
+        Some((scale, unit)) => format!("{:.1} {unit} ({bytes} bytes)", bytes as f64 / scale),
+        None => format!("{bytes} bytes"),
+    }
 }
 
 impl CliError {

@@ -194,7 +194,9 @@ enum Command {
         /// result, and giving it is an error.
         #[arg(long, allow_hyphen_values = true)]
         duration: Option<f64>,
-        /// Sample rate (Hz); duration x rate is at most 1000000 samples.
+        /// Sample rate (Hz); duration x rate is at most 1000000000 samples written to a file or
+        /// stdout (streamed), 1000000 with --report or --time-law optimal (held in memory);
+        /// a file larger than the free space is refused before sampling (docs/cli.md).
         #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
         rate: f64,
         /// Integrator: dopri5 (adaptive, default) or rk4 (fixed step, the paper's).
@@ -599,16 +601,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 &time_law_name,
                 out.as_deref(),
                 report.as_deref(),
+                &mut std::io::stdout().lock(),
             )?;
             for w in &result.warnings {
                 eprintln!("{w}");
             }
-            match result.stdout {
-                Some(csv) => {
-                    eprint!("{}", result.summary);
-                    print(&csv);
-                }
-                None => print(&result.summary),
+            if let Some(summary) = result.summary {
+                print(&summary);
             }
         }
     }

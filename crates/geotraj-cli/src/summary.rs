@@ -3,7 +3,9 @@
 use geotraj::geodesic::{joint_line_length, path_length, Geodesic, GuessUsed, SolvedBy};
 use geotraj::metric::{Metric, MetricTerm};
 use geotraj::time_optimal::Profile;
-use geotraj::trajectory::{cartesian_deviation, peak_joint_values, Trajectory};
+use geotraj::trajectory::{
+    CartesianDeviation, DeviationTracker, PeakTracker, PeakValues, Trajectory, TrajectorySample,
+};
 use geotraj::{LimitKind, Limits, Robot};
 use std::fmt::Write as _;
 use std::time::Duration;
@@ -18,8 +20,8 @@ pub struct PlanFacts<'a> {
     pub integrator: String,
     /// The solved geodesic.
     pub geodesic: &'a Geodesic,
-    /// Its samples.
-    pub trajectory: &'a Trajectory,
+    /// What its samples show.
+    pub samples: &'a SampleStats,
     /// Wall time of the boundary-value solve.
     pub solve_time: Duration,
     /// Wall time of the sampling.
@@ -28,6 +30,113 @@ pub struct PlanFacts<'a> {
     pub time_law: String,
     /// With the optimal time law: its profile and the limits it ran under.
     pub optimal: Option<(&'a Profile, Limits)>,
+}
+
+/// What the summary reports of the samples, gathered one sample at a time
+/// ([`SampleStatsTracker`]), so that streamed samples need not be held.
+#[derive(Clone, Debug)]
+pub struct SampleStats {
+    /// Joint names.
+    pub joint_names: Vec<String>,
+    /// Duration `T` (s).
+    pub duration: f64,
+    /// Number of samples.
+    pub count: usize,
+    /// The first sample's configuration.
+    pub first_q: Vec<f64>,
+    /// The last sample's configuration.
+    pub last_q: Vec<f64>,
+    /// Deviation of the tool from the straight line between its end poses.
+    pub deviation: CartesianDeviation,
+    /// Peak joint velocity, acceleration and jerk.
+    pub peaks: PeakValues,
+    /// Peak `|tau_i|` per joint (inverse dynamics; only when torques are tracked).
+    pub torque: Vec<f64>,
+    /// Peak tool speed (m/s), angular speed (rad/s) and per-axis acceleration (m/s^2).
+    pub tool_peaks: (f64, f64, f64),
+}
+
+impl SampleStats {
+    /// The statistics of an in-memory trajectory; torques with `torque`.
+    pub fn of(robot: &Robot, trajectory: &Trajectory, torque: bool) -> SampleStats {
+        let samples = &trajectory.samples;
+        let last = samples.last().expect("a trajectory has samples");
+        let mut tracker = SampleStatsTracker::new(robot, &samples[0], last, torque);
+        for smp in samples {
+            tracker.observe(smp);
+        }
+        tracker.finish(trajectory.duration)
+    }
+}
+
+/// Gathers [`SampleStats`] sample by sample, in time order.
+pub struct SampleStatsTracker<'a> {
+    robot: &'a Robot,
+    first_q: Vec<f64>,
+    last_q: Vec<f64>,
+    count: usize,
+    deviation: DeviationTracker,
+    peaks: PeakTracker,
+    torque: Option<Vec<f64>>,
+    tool_peaks: (f64, f64, f64),
+}
+
+impl<'a> SampleStatsTracker<'a> {
+    /// For samples from `first` to `last` (which fix the ideal line); inverse dynamics per
+    /// sample with `torque`.
+    pub fn new(
+        robot: &'a Robot,
+        first: &TrajectorySample,
+        last: &TrajectorySample,
+        torque: bool,
+    ) -> Self {
+        SampleStatsTracker {
+            robot,
+            first_q: first.q.to_vec(),
+            last_q: last.q.to_vec(),
+            count: 0,
+            deviation: DeviationTracker::new(first, last),
+            peaks: PeakTracker::new(),
+            torque: torque.then(|| vec![0.0; robot.dof()]),
+            tool_peaks: (0.0, 0.0, 0.0),
+        }
+    }
+
+    /// Takes the next sample.
+    pub fn observe(&mut self, smp: &TrajectorySample) {
+        self.count += 1;
+        self.deviation.observe(smp);
+        self.peaks.observe(smp);
+        if let Some(torque) = &mut self.torque {
+            let gravity = nalgebra::Vector3::new(0.0, 0.0, -9.81);
+            if let Ok(tau) =
+                geotraj::dynamics::inverse_dynamics(self.robot, &smp.q, &smp.qd, &smp.qdd, gravity)
+            {
+                for (t, v) in torque.iter_mut().zip(tau.iter()) {
+                    *t = t.max(v.abs());
+                }
+            }
+        }
+        let (speed, angular, accel) = &mut self.tool_peaks;
+        *speed = speed.max(smp.tool.velocity.linear.norm());
+        *angular = angular.max(smp.tool.velocity.angular.norm());
+        *accel = accel.max(smp.tool.acceleration.linear.amax());
+    }
+
+    /// The statistics of the samples observed, for a move of duration `T`.
+    pub fn finish(self, duration: f64) -> SampleStats {
+        SampleStats {
+            joint_names: self.robot.joint_names(),
+            duration,
+            count: self.count,
+            first_q: self.first_q,
+            last_q: self.last_q,
+            deviation: self.deviation.result(),
+            peaks: self.peaks.result(),
+            torque: self.torque.unwrap_or_default(),
+            tool_peaks: self.tool_peaks,
+        }
+    }
 }
 
 /// What a limit binds, for the summary: "velocity of JT2", "tool speed".
@@ -64,12 +173,15 @@ fn of_limit(value: f64, kind: LimitKind, limit: Option<f64>) -> String {
 
 /// The summary lines.
 pub fn plan_summary(f: &PlanFacts) -> String {
-    let traj = f.trajectory;
-    let last = traj.samples.last().expect("a trajectory has samples");
-    let endpoint_error = last.q.sub(&f.geodesic.goal).max_abs();
+    let traj = f.samples;
+    let endpoint_error = traj
+        .last_q
+        .iter()
+        .zip(f.geodesic.goal.iter())
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     let (length, spread) = path_length(f.robot, f.metric, &f.geodesic.path);
-    let dev = cartesian_deviation(traj);
-    let peaks = peak_joint_values(traj);
+    let dev = traj.deviation;
+    let peaks = traj.peaks;
     let names = &traj.joint_names;
     let rep = &f.geodesic.report;
     let guess = match rep.guess {
@@ -135,7 +247,7 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         _ => "metric units",
     };
     let line_length =
-        joint_line_length(f.robot, f.metric, &traj.samples[0].q, &f.geodesic.goal, 64);
+        joint_line_length(f.robot, f.metric, &traj.first_q, &f.geodesic.goal, 64);
     // The speed's spread relative to a zero speed is rounding over rounding.
     let speed = if line_length == 0.0 {
         "a zero-length move".to_string()
@@ -249,7 +361,7 @@ pub fn plan_summary(f: &PlanFacts) -> String {
     let _ = writeln!(
         s,
         "samples             {} in {:.2} ms",
-        traj.samples.len(),
+        traj.count,
         f.sample_time.as_secs_f64() * 1e3
     );
     s
@@ -258,25 +370,9 @@ pub fn plan_summary(f: &PlanFacts) -> String {
 /// The peak of every limited quantity and the limit it reaches: per joint velocity,
 /// acceleration and torque (inverse dynamics of the samples, gravity `-9.81` m/s^2 along z),
 /// and the tool's speed, angular speed and per-axis acceleration.
-fn peak_limit_lines(s: &mut String, robot: &Robot, limits: &Limits, traj: &Trajectory) {
-    let gravity = nalgebra::Vector3::new(0.0, 0.0, -9.81);
-    let n = robot.dof();
-    let mut torque = vec![0.0f64; n];
-    let (mut speed, mut angular, mut accel) = (0.0f64, 0.0f64, 0.0f64);
-    for smp in &traj.samples {
-        if limits.has_torque() {
-            if let Ok(tau) =
-                geotraj::dynamics::inverse_dynamics(robot, &smp.q, &smp.qd, &smp.qdd, gravity)
-            {
-                for (t, v) in torque.iter_mut().zip(tau.iter()) {
-                    *t = t.max(v.abs());
-                }
-            }
-        }
-        speed = speed.max(smp.tool.velocity.linear.norm());
-        angular = angular.max(smp.tool.velocity.angular.norm());
-        accel = accel.max(smp.tool.acceleration.linear.amax());
-    }
+fn peak_limit_lines(s: &mut String, robot: &Robot, limits: &Limits, traj: &SampleStats) {
+    let torque = &traj.torque;
+    let (speed, angular, accel) = traj.tool_peaks;
     for (j, t) in torque.iter().enumerate() {
         if let Some(l) = limits.torque(j) {
             let _ = writeln!(

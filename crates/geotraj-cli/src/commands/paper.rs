@@ -5,7 +5,7 @@ use crate::figures::write_paper_figures;
 use crate::output::atomic::write_atomically;
 use crate::output::trajectory_csv;
 use crate::planning::{describe_integrator, planning_error};
-use crate::summary::{plan_summary, PlanFacts};
+use crate::summary::{plan_summary, PlanFacts, SampleStats};
 use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::{Metric, PoseMetric};
 use geotraj::paper::{
@@ -80,7 +80,7 @@ pub fn run(out_dir: &Path) -> Result<String, CliError> {
         metric: &plan.metric,
         integrator: describe_integrator(&planner.options().integrator),
         geodesic: &plan.geodesic,
-        trajectory: &plan.trajectory,
+        samples: &SampleStats::of(&robot, &plan.trajectory, false),
         solve_time: plan.solve_time,
         sample_time: plan.sample_time,
         time_law: "uniform".into(),

@@ -92,7 +92,7 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 
 /// True when `path` exists and is neither a regular file nor a folder: a device such as
 /// `/dev/null` or `/dev/stdout`, or a pipe. Such a target is a stream, not a file to replace.
-fn is_stream(path: &Path) -> bool {
+pub fn is_stream(path: &Path) -> bool {
     std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
@@ -101,12 +101,66 @@ fn is_stream(path: &Path) -> bool {
 /// pipe (`/dev/null`, `/dev/stdout`) is written directly: renaming over it would replace the
 /// device itself.
 pub fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    replace_file_with(path, |w| w.write_all(bytes))
+}
+
+/// Writes `path` atomically (module docs) with what `write` writes to it, creating its folder:
+/// the streaming form of [`write_atomically`]. `write` gets a buffered writer on the temporary
+/// file (or on the device); if it fails, or the flush or rename does, the target keeps its
+/// previous content and the temporary file is removed.
+///
+/// Errors: [`CliError::Io`] naming the target for a failed write, flush or rename; an error
+/// of `write` other than a write error ([`CliError`] carried through [`StreamError`]) as is.
+pub fn write_atomically_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<(), StreamError>,
+) -> Result<(), CliError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io_error("cannot create directory", dir))?;
+    }
+    let mut inner: Option<CliError> = None;
+    let result = replace_file_with(path, |w| match write(w) {
+        Ok(()) => Ok(()),
+        Err(StreamError::Io(e)) => Err(e),
+        Err(StreamError::Cli(e)) => {
+            inner = Some(e);
+            Err(std::io::Error::other("stopped by an error of the content"))
+        }
+    });
+    match (result, inner) {
+        (_, Some(e)) => Err(e),
+        (r, None) => r.map_err(io_error("cannot write", path)),
+    }
+}
+
+/// Why a streaming write ([`write_atomically_with`]) stopped: the output failed, or the
+/// content did (a limit violation found mid-stream).
+#[derive(Debug)]
+pub enum StreamError {
+    /// Writing failed.
+    Io(std::io::Error),
+    /// The content is wrong: the file is not replaced.
+    Cli(CliError),
+}
+
+impl From<std::io::Error> for StreamError {
+    fn from(e: std::io::Error) -> Self {
+        StreamError::Io(e)
+    }
+}
+
+/// [`replace_file`] with the content written by `write` through a buffer.
+fn replace_file_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     if is_stream(path) {
-        let mut stream = std::fs::OpenOptions::new().write(true).open(path)?;
-        return stream.write_all(bytes).and_then(|()| stream.flush());
+        let stream = std::fs::OpenOptions::new().write(true).open(path)?;
+        let mut buffered = std::io::BufWriter::with_capacity(WRITE_BUFFER, stream);
+        return write(&mut buffered).and_then(|()| buffered.flush());
     }
     let temp = temporary_path(path);
-    let mut file = {
+    let file = {
         let mut files = pending();
         let file = std::fs::OpenOptions::new()
             .write(true)
@@ -115,11 +169,11 @@ pub fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         files.insert(temp.clone());
         file
     };
-    let written = file
-        .write_all(bytes)
-        .and_then(|()| file.flush())
-        .and_then(|()| file.sync_all());
-    drop(file);
+    let mut buffered = std::io::BufWriter::with_capacity(WRITE_BUFFER, file);
+    let written = write(&mut buffered)
+        .and_then(|()| buffered.flush())
+        .and_then(|()| buffered.get_ref().sync_all());
+    drop(buffered);
     let mut files = pending();
     let result = written.and_then(|()| std::fs::rename(&temp, path));
     if result.is_err() {
@@ -128,6 +182,10 @@ pub fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     files.remove(&temp);
     result
 }
+
+/// The write buffer of a streamed file (bytes): large enough that each system call moves
+/// many lines, small against the memory a plan may use.
+pub const WRITE_BUFFER: usize = 1 << 20;
 
 /// The trajectory file formats `plan --out` accepts, by extension (compared without case).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

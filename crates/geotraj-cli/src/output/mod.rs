@@ -1,8 +1,8 @@
-//! Trajectory files: CSV and ROS-style JSON, and the atomic writing of every file.
+//! Trajectory files: CSV and ROS-style JSON, the atomic writing of every file, and the
+//! streaming of samples to a file or stdout.
 
 pub mod atomic;
 mod csv;
-mod json;
+pub mod stream;
 
 pub use csv::trajectory_csv;
-pub use json::trajectory_json;

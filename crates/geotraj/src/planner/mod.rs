@@ -39,7 +39,7 @@ pub use options::{
     default_metric, pose_metric_for, LimitPolicy, PlanOptions, PoseEndOptions, DEFAULT_LAMBDA,
     DEFAULT_LENGTH_SCALE, DEFAULT_MAX_SOLVE_TIME,
 };
-pub use plan::{BranchChoice, Plan};
+pub use plan::{BranchChoice, Plan, PlannedPath};
 pub use summary::PlanSummary;
 
 use crate::error::Error;
@@ -49,9 +49,19 @@ use crate::metric::Metric;
 use crate::robot::Robot;
 use crate::time_law::TimeLaw;
 use crate::time_optimal::time_optimal_trajectory;
-use crate::trajectory::{check_limits, check_position_limits, sample_trajectory};
+use crate::trajectory::{
+    check_limits, check_position_limits, check_sample_limits, sample_trajectory, Sampler,
+    TrajectorySample,
+};
 use nalgebra::IsometryMatrix3;
 use std::time::{Duration, Instant};
+
+/// The guards sampling runs under (the defaults: only the singular threshold matters there).
+const SAMPLING_GUARDS: Guards = Guards {
+    singular_threshold: crate::metric::DEFAULT_SINGULAR_THRESHOLD,
+    runaway_factor: 100.0,
+    deadline: None,
+};
 
 /// Plans moves of one robot with one set of options. Cheap to build; holds no state between
 /// plans.
@@ -103,23 +113,79 @@ impl<'a> Planner<'a> {
         if self.options.time_law == TimeLaw::Optimal {
             crate::time_optimal::check_limits_for_time_optimal(self.robot, &self.limits())?;
         }
+        let path = self.solve_path(from.into(), to.into())?;
+        self.finish(path.geodesic, path.metric, path.branches, path.solve_time)
+    }
+
+    /// Solves the move from `from` to `to` without sampling it: the geodesic and how it was
+    /// found, for [`Planner::sampler`] to stream its samples (which [`Planner::plan`] collects
+    /// into memory). The options are checked as by [`Planner::plan`], with the sample count
+    /// against [`crate::trajectory::MAX_STREAMED_SAMPLES`] instead of
+    /// [`crate::trajectory::MAX_SAMPLES`].
+    ///
+    /// Errors: those of [`Planner::plan`] before sampling; the optimal time law
+    /// ([`Error::InvalidParameter`]: its samples come from
+    /// [`crate::time_optimal::time_optimal_trajectory`], in memory, through
+    /// [`Planner::plan`]).
+    pub fn plan_path(
+        &self,
+        from: impl Into<Endpoint>,
+        to: impl Into<Endpoint>,
+    ) -> Result<PlannedPath, Error> {
+        self.options.validate_streamed()?;
+        self.solve_path(from.into(), to.into())
+    }
+
+    /// The samples of `path` at the options' rate and time law, one at a time
+    /// ([`Sampler::streamed`]); check each with [`Planner::check_sample`].
+    pub fn sampler<'p>(&'p self, path: &'p PlannedPath) -> Result<Sampler<'p>, Error> {
+        Sampler::streamed(
+            self.robot,
+            &path.metric,
+            &path.geodesic,
+            &self.options.sampling(),
+            &SAMPLING_GUARDS,
+        )
+    }
+
+    /// The limit check [`Planner::plan`] applies to every sample (position and velocity
+    /// limits), for streamed samples: `Ok(None)` within the limits, the violation as an error
+    /// under [`LimitPolicy::Enforce`] and as `Ok(Some(..))` under [`LimitPolicy::Report`].
+    pub fn check_sample(&self, sample: &TrajectorySample) -> Result<Option<Error>, Error> {
+        match (
+            check_sample_limits(self.robot, sample, true),
+            self.options.limit_policy,
+        ) {
+            (Ok(()), _) => Ok(None),
+            (Err(e), LimitPolicy::Enforce) => Err(e),
+            (Err(e), LimitPolicy::Report) => Ok(Some(e)),
+        }
+    }
+
+    fn solve_path(&self, from: Endpoint, to: Endpoint) -> Result<PlannedPath, Error> {
+        self.metric.validate(self.robot)?;
         let mut bv = self.options.boundary_value();
         bv.guards.deadline = self.options.max_solve_time.and_then(Deadline::after);
-        match (from.into(), to.into()) {
+        match (from, to) {
             (Endpoint::Joints(a), Endpoint::Joints(b)) => {
                 let (geodesic, solve_time) = self.solve(&a, &b, &bv)?;
-                self.finish(geodesic, self.metric.clone(), None, solve_time)
+                Ok(PlannedPath {
+                    geodesic,
+                    metric: self.metric.clone(),
+                    branches: None,
+                    solve_time,
+                })
             }
             (Endpoint::Joints(a), Endpoint::Pose(pose)) => {
                 let t0 = Instant::now();
                 let selection = self.select_branch("start", &a, &pose, &bv)?;
                 let solve_time = t0.elapsed();
-                self.finish(
-                    selection.geodesic().clone(),
-                    selection.chosen_metric().clone(),
-                    Some(BranchChoice::Goal(selection)),
+                Ok(PlannedPath {
+                    geodesic: selection.geodesic().clone(),
+                    metric: selection.chosen_metric().clone(),
+                    branches: Some(BranchChoice::Goal(selection)),
                     solve_time,
-                )
+                })
             }
             (Endpoint::Pose(pose), Endpoint::Joints(b)) => {
                 // The geodesic from the goal to each branch of the start pose is the move's
@@ -130,12 +196,12 @@ impl<'a> Planner<'a> {
                 let metric = selection.chosen_metric().clone();
                 let geodesic = solve_geodesic(self.robot, &metric, &start, &b, &bv)?;
                 let solve_time = t0.elapsed();
-                self.finish(
+                Ok(PlannedPath {
                     geodesic,
                     metric,
-                    Some(BranchChoice::Start(selection)),
+                    branches: Some(BranchChoice::Start(selection)),
                     solve_time,
-                )
+                })
             }
             (Endpoint::Pose(_), Endpoint::Pose(_)) => Err(Error::PoseAtBothEnds),
         }
@@ -206,7 +272,7 @@ impl<'a> Planner<'a> {
                 &metric,
                 &geodesic,
                 &self.options.sampling(),
-                &Guards::default(),
+                &SAMPLING_GUARDS,
             )?;
             (trajectory, None)
         };

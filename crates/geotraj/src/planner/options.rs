@@ -170,11 +170,32 @@ impl PlanOptions {
 
     /// Checks every option that does not depend on the robot, naming the first bad one.
     pub fn validate(&self) -> Result<(), Error> {
+        self.validate_with(SamplingOptions::validate)
+    }
+
+    /// As [`PlanOptions::validate`], the sample count checked against the streaming cap
+    /// [`crate::trajectory::MAX_STREAMED_SAMPLES`] ([`SamplingOptions::validate_streamed`]);
+    /// the optimal time law, which samples in memory, is an [`Error::InvalidParameter`].
+    pub fn validate_streamed(&self) -> Result<(), Error> {
+        if self.time_law == TimeLaw::Optimal {
+            return Err(Error::InvalidParameter {
+                name: "time law optimal",
+                requirement: "sampled in memory (Planner::plan), not streamed (value: the rate)",
+                value: self.rate,
+            });
+        }
+        self.validate_with(SamplingOptions::validate_streamed)
+    }
+
+    fn validate_with(
+        &self,
+        sampling: fn(&SamplingOptions) -> Result<(), Error>,
+    ) -> Result<(), Error> {
         if self.time_law == TimeLaw::Optimal {
             Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
             self.time_optimal.validate()?;
         } else {
-            self.sampling().validate()?;
+            sampling(&self.sampling())?;
         }
         self.integrator.validate()?;
         Error::require_positive(

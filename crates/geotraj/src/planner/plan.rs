@@ -28,6 +28,20 @@ impl BranchChoice {
     }
 }
 
+/// A solved move not yet sampled ([`super::Planner::plan_path`]): its samples stream from
+/// [`super::Planner::sampler`].
+#[derive(Clone, Debug)]
+pub struct PlannedPath {
+    /// The geodesic path `s -> q` on `s in [0, 1]`, with the solver's report.
+    pub geodesic: Geodesic,
+    /// The metric the geodesic is a geodesic of (as [`Plan::metric`]).
+    pub metric: Metric,
+    /// For a pose end: every branch tried and the one chosen.
+    pub branches: Option<BranchChoice>,
+    /// Wall time of the boundary-value solve (all branches, for a pose end).
+    pub solve_time: Duration,
+}
+
 /// A planned move: the geodesic, its samples, and how it was found.
 #[derive(Clone, Debug)]
 pub struct Plan {

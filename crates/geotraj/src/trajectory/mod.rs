@@ -6,13 +6,20 @@
 //! `qddd = gamma''' s'^3 + 3 gamma'' s' s'' + gamma' s'''`, where `gamma'' = -G^{-1} b` (eq. 5)
 //! and `gamma'''` is its exact derivative ([`crate::metric::geodesic_jerk`]).
 
+mod csv;
 mod hermite;
+mod json;
 mod report;
+mod sampler;
 
 pub use report::{
-    cartesian_deviation, check_limits, check_position_limits, peak_joint_values, rotation_angle,
-    CartesianDeviation, PeakValues,
+    cartesian_deviation, check_limits, check_position_limits, check_sample_limits,
+    peak_joint_values, rotation_angle, CartesianDeviation, DeviationTracker, PeakTracker,
+    PeakValues,
 };
+pub use csv::{csv_header, csv_line_bound, write_csv, CsvWriter};
+pub use json::{ros_duration, write_json, JsonWriter};
+pub use sampler::Sampler;
 
 use crate::error::Error;
 use crate::geodesic::{Geodesic, Guards};
@@ -69,10 +76,18 @@ pub struct Trajectory {
     pub samples: Vec<TrajectorySample>,
 }
 
-/// The most samples a trajectory may have (`duration x rate`, checked by
-/// [`SamplingOptions::validate`] before anything is allocated): a 1000 s move at 1 kHz. A
-/// sample takes about 0.7 kB in memory and as much as a CSV line.
+/// The most samples an in-memory trajectory ([`Trajectory`], [`sample_trajectory`]) may have
+/// (`duration x rate`, checked by [`SamplingOptions::validate`] before anything is allocated):
+/// a 1000 s move at 1 kHz. A [`TrajectorySample`] takes `size_of::<TrajectorySample>()` bytes
+/// (about 0.6 kB) in memory.
 pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The most samples a streamed trajectory ([`Sampler::streamed`], written sample by sample
+/// to a file) may have, checked by [`SamplingOptions::validate_streamed`]: a 10^5 s move at
+/// 10 kHz. Memory stays `O(1)` in the sample count; the bound keeps a mistyped rate from
+/// running for hours (at about 1 us and 0.7 kB of CSV per sample, 10^9 samples are about
+/// 17 min and 700 GB, which a writer must also check against the free disk space).
+pub const MAX_STREAMED_SAMPLES: usize = 1_000_000_000;
 
 /// How to turn a path into samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,8 +110,21 @@ impl SamplingOptions {
         }
     }
 
-    /// Checks duration and rate, and that the sample count stays reasonable (at most 10^8).
+    /// Checks duration and rate, and that the sample count `duration x rate` is at most
+    /// [`MAX_SAMPLES`] (the cap for a trajectory held in memory).
     pub fn validate(&self) -> Result<(), Error> {
+        self.validate_with_cap(MAX_SAMPLES, "at most 1000000 (MAX_SAMPLES) for a trajectory held in memory; a trajectory written to a file streams and may have up to 1000000000 (MAX_STREAMED_SAMPLES)")
+    }
+
+    /// As [`SamplingOptions::validate`], with the streaming cap [`MAX_STREAMED_SAMPLES`].
+    pub fn validate_streamed(&self) -> Result<(), Error> {
+        self.validate_with_cap(
+            MAX_STREAMED_SAMPLES,
+            "at most 1000000000 (MAX_STREAMED_SAMPLES) for a streamed trajectory",
+        )
+    }
+
+    fn validate_with_cap(&self, cap: usize, requirement: &'static str) -> Result<(), Error> {
         if self.time_law == TimeLaw::Optimal {
             return Err(Error::InvalidParameter {
                 name: "time law optimal",
@@ -108,28 +136,47 @@ impl SamplingOptions {
         }
         check_duration(self.duration)?;
         Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
-        // Checked before any allocation: a sample holds about 0.7 kB, its CSV line as much.
-        if self.duration * self.rate > MAX_SAMPLES as f64 {
+        // Checked before any allocation or any sampling.
+        if self.duration * self.rate > cap as f64 {
             return Err(Error::InvalidParameter {
                 name: "number of samples (duration x rate)",
-                requirement: "at most 1000000 (MAX_SAMPLES)",
+                requirement,
                 value: self.duration * self.rate,
             });
         }
         Ok(())
     }
 
-    /// The sample times `k / rate` in `[0, T]`, with `T` last.
-    pub fn times(&self) -> Vec<f64> {
-        let count = (self.duration * self.rate * (1.0 + 1e-12)).floor() as usize;
-        let mut t: Vec<f64> = (0..=count).map(|k| k as f64 / self.rate).collect();
-        let last = *t.last().expect("at least t = 0");
-        if (self.duration - last).abs() <= 1e-9 * self.duration {
-            *t.last_mut().expect("non-empty") = self.duration;
+    /// `floor(T rate (1 + 1e-12))`: the index of the last sample at `k / rate`.
+    fn last_index(&self) -> usize {
+        (self.duration * self.rate * (1.0 + 1e-12)).floor() as usize
+    }
+
+    /// True when `T` is itself a sample `k / rate` (to 1e-9 relative): it then replaces it.
+    fn ends_on_grid(&self) -> bool {
+        let last = self.last_index() as f64 / self.rate;
+        (self.duration - last).abs() <= 1e-9 * self.duration
+    }
+
+    /// The number of samples: `m + 1` with `m = floor(T rate)` when `T = m / rate`, else
+    /// `m + 2` (the samples `k / rate` for `k <= m`, then `T`). Call after
+    /// [`SamplingOptions::validate`] (a valid duration and rate).
+    pub fn sample_count(&self) -> usize {
+        self.last_index() + if self.ends_on_grid() { 1 } else { 2 }
+    }
+
+    /// The time of sample `k` (`k < sample_count()`): `k / rate`, and `T` for the last one.
+    pub fn time(&self, k: usize) -> f64 {
+        if k + 1 >= self.sample_count() {
+            self.duration
         } else {
-            t.push(self.duration);
+            k as f64 / self.rate
         }
-        t
+    }
+
+    /// The sample times `k / rate` in `[0, T]`, with `T` last ([`SamplingOptions::time`]).
+    pub fn times(&self) -> Vec<f64> {
+        (0..self.sample_count()).map(|k| self.time(k)).collect()
     }
 }
 
@@ -415,6 +462,30 @@ impl<'a> PathInterpolant<'a> {
             .saturating_sub(1);
         Ok(self.steps[k].point(self.n, s))
     }
+
+    /// As [`PathInterpolant::point`], the step searched from `cursor` (the step of the
+    /// previous call) forward, and `cursor` set to it: `O(1)` amortized along increasing `s`,
+    /// a binary search when `s` lies before the cursor's step. The step found, hence the
+    /// value, is the one [`PathInterpolant::point`] finds.
+    pub(crate) fn point_near(&self, s: f64, cursor: &mut usize) -> Result<PathPoint, Error> {
+        let s = s.clamp(0.0, 1.0);
+        if self.exact.is_some() {
+            return self.point(s);
+        }
+        let mut k = (*cursor).min(self.steps.len() - 1);
+        if self.steps[k].s0 > s {
+            k = self
+                .steps
+                .partition_point(|st| st.s0 <= s)
+                .saturating_sub(1);
+        } else {
+            while k + 1 < self.steps.len() && self.steps[k + 1].s0 <= s {
+                k += 1;
+            }
+        }
+        *cursor = k;
+        Ok(self.steps[k].point(self.n, s))
+    }
 }
 
 /// Samples `geodesic` over `[0, T]` at `options.rate`, with all derivatives.
@@ -434,21 +505,10 @@ pub fn sample_trajectory(
     options: &SamplingOptions,
     guards: &Guards,
 ) -> Result<Trajectory, Error> {
-    options.validate()?;
-    let path = PathInterpolant::new(robot, metric, geodesic, guards)?;
-    let times = options.times();
-    let mut samples = Vec::with_capacity(times.len());
-    for t in times {
-        let phase = options.time_law.phase(t, options.duration);
-        let s = phase.s.clamp(0.0, 1.0);
-        samples.push(assemble(
-            robot,
-            t,
-            options.duration,
-            &phase,
-            &path.point(s)?,
-            guards,
-        )?);
+    let sampler = Sampler::new(robot, metric, geodesic, options, guards)?;
+    let mut samples = Vec::with_capacity(sampler.sample_count());
+    for sample in sampler {
+        samples.push(sample?);
     }
     Ok(Trajectory {
         joint_names: robot.joint_names(),
