@@ -246,8 +246,7 @@ pub fn plan_summary(f: &PlanFacts) -> String {
         }
         _ => "metric units",
     };
-    let line_length =
-        joint_line_length(f.robot, f.metric, &traj.first_q, &f.geodesic.goal, 64);
+    let line_length = joint_line_length(f.robot, f.metric, &traj.first_q, &f.geodesic.goal, 64);
     // The speed's spread relative to a zero speed is rounding over rounding.
     let speed = if line_length == 0.0 {
         "a zero-length move".to_string()

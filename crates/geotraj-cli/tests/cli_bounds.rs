@@ -59,12 +59,14 @@ fn huge_step_and_sample_counts_are_refused_with_their_size() {
     );
     let e = fails_at_once(&["--integrator", "rk4", "--rk4-steps", "10000000000"]);
     assert!(e.contains("10000000000"), "{e}");
-    let e = fails_at_once(&["--rate", "1e4", "--duration", "1e4"]);
+    // Streamed to stdout, the cap is MAX_STREAMED_SAMPLES (tests/cli_stream.rs checks the
+    // in-memory cap and the free space).
+    let e = fails_at_once(&["--rate", "1e5", "--duration", "1e5"]);
     assert!(
-        e.contains("number of samples") && e.contains("100000000"),
+        e.contains("number of samples") && e.contains("10000000000"),
         "{e}"
     );
-    assert!(e.contains("at most 1000000"), "{e}");
+    assert!(e.contains("at most 1000000000"), "{e}");
 }
 
 #[test]

@@ -267,17 +267,21 @@ fn run_streamed(
             })
         }
         None => {
-            pass(planner, sampler, Some(&mut tracker), &mut warning, |_| Ok(()))
-                .map_err(|e| match e {
-                    StreamError::Cli(e) => e,
-                    StreamError::Io(_) => unreachable!("the first pass writes nothing"),
-                })?;
+            pass(planner, sampler, Some(&mut tracker), &mut warning, |_| {
+                Ok(())
+            })
+            .map_err(|e| match e {
+                StreamError::Cli(e) => e,
+                StreamError::Io(_) => unreachable!("the first pass writes nothing"),
+            })?;
             let sample_time = t0.elapsed();
             print_before_stdout(&warning_lines(&warning), &summary_of(tracker, sample_time));
             let sampler = planner.sampler(&path).map_err(library)?;
             write_stdout(stdout, |w| {
                 let mut writer = SampleWriter::new(format, w, &names)?;
-                pass(planner, sampler, None, &mut None, |s| writer.write_sample(s))?;
+                pass(planner, sampler, None, &mut None, |s| {
+                    writer.write_sample(s)
+                })?;
                 writer.finish()?;
                 Ok(())
             })?;

@@ -76,12 +76,15 @@ pub fn estimate_size(
 ) -> Result<u64, geotraj::Error> {
     let mut ends = Vec::new();
     let n = sampler.sample_count();
-    let mut writer =
-        SampleWriter::new(format, &mut ends, joint_names).expect("writing to memory");
+    let mut writer = SampleWriter::new(format, &mut ends, joint_names).expect("writing to memory");
     let probes = n.min(ESTIMATE_SAMPLES);
     let mut total = 0usize;
     for i in 0..probes {
-        let k = if probes == 1 { 0 } else { i * (n - 1) / (probes - 1) };
+        let k = if probes == 1 {
+            0
+        } else {
+            i * (n - 1) / (probes - 1)
+        };
         total += writer.sample_bytes(&sampler.sample(k)?);
     }
     writer.finish().expect("writing to memory");
@@ -97,7 +100,10 @@ pub fn available_space(path: &Path) -> std::io::Result<u64> {
         None => Path::new("."),
     };
     // The folder may not exist yet (it is created before writing): ask its nearest ancestor.
-    let existing = dir.ancestors().find(|d| d.exists()).unwrap_or(Path::new("."));
+    let existing = dir
+        .ancestors()
+        .find(|d| d.exists())
+        .unwrap_or(Path::new("."));
     let st = rustix::fs::statvfs(existing)?;
     Ok(st.f_bavail.saturating_mul(st.f_frsize))
 }

@@ -101,7 +101,11 @@ impl<W: Write> JsonWriter<W> {
         .into_iter()
         .enumerate()
         {
-            text.extend_from_slice(if k == 0 { b"\n      \"" } else { b",\n      \"" });
+            text.extend_from_slice(if k == 0 {
+                b"\n      \""
+            } else {
+                b",\n      \""
+            });
             text.extend_from_slice(name.as_bytes());
             text.extend_from_slice(b"\": [");
             for (i, x) in v[..self.n].iter().enumerate() {

@@ -12,13 +12,13 @@ mod json;
 mod report;
 mod sampler;
 
+pub use csv::{csv_header, csv_line_bound, write_csv, CsvWriter};
+pub use json::{ros_duration, write_json, JsonWriter};
 pub use report::{
     cartesian_deviation, check_limits, check_position_limits, check_sample_limits,
     peak_joint_values, rotation_angle, CartesianDeviation, DeviationTracker, PeakTracker,
     PeakValues,
 };
-pub use csv::{csv_header, csv_line_bound, write_csv, CsvWriter};
-pub use json::{ros_duration, write_json, JsonWriter};
 pub use sampler::Sampler;
 
 use crate::error::Error;
