@@ -1,14 +1,16 @@
 //! `cargo bench --bench sampling`: the cost of a sample against the forward kinematics of its
 //! configuration, side by side, on the paper's move (RS06L, pose metric, Table 3, 5 s):
-//! bare FK ([`chain_frames`]) at the 1 kHz trajectory's 5001 configurations; the streamed
+//! bare FK ([`chain_frames`], all frames, and [`forward_kinematics`], the tool pose, which
+//! sampling uses) at the 1 kHz trajectory's 5001 configurations; the streamed
 //! samples ([`Sampler`], every derivative and the tool pose) at 100 Hz to 100 kHz and the
 //! collected ones ([`sample_trajectory`]) at 1 and 10 kHz, each reported per sample
+//! (the streamed ones with and without the path's one-time preparation)
 //! (criterion's throughput in elements); and the CSV and JSON writers on the 5001 samples
 //! into `io::sink` (the formatting alone) and into memory.
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Guards};
-use geotraj::kinematics::chain_frames;
+use geotraj::kinematics::{chain_frames, forward_kinematics};
 use geotraj::metric::Metric;
 use geotraj::paper::{DURATION, TABLE3_GOAL, TABLE3_START};
 use geotraj::robot::builtin::rs06l;
@@ -45,17 +47,47 @@ fn bench_sampling(c: &mut Criterion) {
             })
         },
     );
+    group.bench_function(
+        "forward kinematics (forward_kinematics, the tool pose) at the 5001 configurations",
+        |b| {
+            b.iter(|| {
+                for q in &configurations {
+                    black_box(forward_kinematics(&robot, black_box(q)));
+                }
+            })
+        },
+    );
     for rate in [100.0, 1e3, 1e4, 1e5] {
         let options = SamplingOptions::uniform(DURATION, rate);
         let count = options.sample_count();
         group.throughput(Throughput::Elements(count as u64));
         group.bench_function(format!("streamed samples at {rate} Hz ({count})"), |b| {
             b.iter(|| {
-                let sampler = Sampler::new(&robot, &metric, &geodesic, &options, &guards).unwrap();
-                for s in sampler {
-                    black_box(s.unwrap());
-                }
+                Sampler::new(&robot, &metric, &geodesic, &options, &guards)
+                    .unwrap()
+                    .try_for_each_sample(|s| {
+                        black_box(s);
+                        Ok::<(), geotraj::Error>(())
+                    })
+                    .unwrap()
             })
+        });
+        // The same without the path's preparation (exact values at the integrator's steps,
+        // once per path whatever the rate): the cost per sample alone.
+        let name = format!("streamed samples at {rate} Hz ({count}), path prepared");
+        group.bench_function(name, |b| {
+            b.iter_batched(
+                || Sampler::new(&robot, &metric, &geodesic, &options, &guards).unwrap(),
+                |sampler| {
+                    sampler
+                        .try_for_each_sample(|s| {
+                            black_box(s);
+                            Ok::<(), geotraj::Error>(())
+                        })
+                        .unwrap()
+                },
+                BatchSize::LargeInput,
+            )
         });
     }
     for rate in [1e3, 1e4] {

@@ -181,18 +181,32 @@ fn pass(
     warning: &mut Option<geotraj::Error>,
     mut sink: impl FnMut(&TrajectorySample) -> std::io::Result<()>,
 ) -> Result<(), StreamError> {
-    let library = |e| StreamError::Cli(planning_error(e, planner.options()));
-    for sample in sampler {
-        let s = sample.map_err(library)?;
-        if let Some(v) = planner.check_sample(&s).map_err(library)? {
-            warning.get_or_insert(v);
-        }
-        if let Some(t) = tracker.as_deref_mut() {
-            t.observe(&s);
-        }
-        sink(&s)?;
+    sampler
+        .try_for_each_sample(|s| {
+            if let Some(v) = planner.check_sample(s)? {
+                warning.get_or_insert(v);
+            }
+            if let Some(t) = tracker.as_deref_mut() {
+                t.observe(s);
+            }
+            sink(s).map_err(PassError::Io)
+        })
+        .map_err(|e| match e {
+            PassError::Io(e) => StreamError::Io(e),
+            PassError::Library(e) => StreamError::Cli(planning_error(e, planner.options())),
+        })
+}
+
+/// Why a pass stopped: the library (a sample, a limit) or the output.
+enum PassError {
+    Library(geotraj::Error),
+    Io(std::io::Error),
+}
+
+impl From<geotraj::Error> for PassError {
+    fn from(e: geotraj::Error) -> Self {
+        PassError::Library(e)
     }
-    Ok(())
 }
 
 /// The samples streamed to `out` or stdout: the path solved, the size checked against the

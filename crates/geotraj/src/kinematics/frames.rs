@@ -86,5 +86,19 @@ pub fn chain_frames(robot: &Robot, q: &[f64]) -> ChainFrames {
 /// # Panics
 /// If `q.len() != robot.dof()`.
 pub fn forward_kinematics(robot: &Robot, q: &[f64]) -> IsometryMatrix3<f64> {
-    chain_frames(robot, q).tool
+    let n = robot.dof();
+    assert_eq!(
+        q.len(),
+        n,
+        "forward_kinematics: {} values for {} joints",
+        q.len(),
+        n
+    );
+    // The same products as [`chain_frames`], in the same order (so the same bits as its
+    // `tool`), without keeping the intermediate frames.
+    let mut parent = *robot.base();
+    for (i, step) in robot.joint_steps().iter().enumerate() {
+        parent = step.apply(&parent, q[i]).link;
+    }
+    robot.tool_placement().after(&parent)
 }

@@ -108,6 +108,7 @@ impl JointVector {
     }
 
     /// `n` values `f(i)`.
+    #[inline]
     pub fn from_fn(n: usize, mut f: impl FnMut(usize) -> f64) -> Self {
         let mut v = JointVector::zeros(n);
         for (i, x) in v.iter_mut().enumerate() {

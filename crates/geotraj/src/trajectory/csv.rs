@@ -36,8 +36,61 @@ pub fn csv_line_bound(n: usize) -> usize {
 pub struct CsvWriter<W: Write> {
     out: W,
     n: usize,
-    line: Vec<u8>,
+    line: LineBuffer,
     number: zmij::Buffer,
+}
+
+/// A line being built: a buffer of fixed size (the longest line and the slack of one 16-byte
+/// copy) and the length used, so that a number is copied in at most two fixed-size moves
+/// instead of a variable-length copy.
+pub(crate) struct LineBuffer {
+    bytes: Vec<u8>,
+    len: usize,
+}
+
+impl LineBuffer {
+    /// Room for `capacity` bytes.
+    pub(crate) fn new(capacity: usize) -> LineBuffer {
+        LineBuffer {
+            bytes: vec![0; capacity + 16],
+            len: 0,
+        }
+    }
+
+    pub(crate) fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    pub(crate) fn as_slice(&self) -> &[u8] {
+        &self.bytes[..self.len]
+    }
+
+    /// Appends `text` (at most 32 bytes, as a number's): two overlapping 16- or 8-byte moves
+    /// cover any length from 8 to 32.
+    #[inline(always)]
+    pub(crate) fn push_short(&mut self, text: &[u8]) {
+        let (at, n) = (self.len, text.len());
+        let dst = &mut self.bytes[at..at + n.max(16)];
+        if n >= 16 {
+            dst[..16].copy_from_slice(&text[..16]);
+            dst[n - 16..n].copy_from_slice(&text[n - 16..]);
+        } else if n >= 8 {
+            dst[..8].copy_from_slice(&text[..8]);
+            dst[n - 8..n].copy_from_slice(&text[n - 8..]);
+        } else {
+            for (d, s) in dst.iter_mut().zip(text) {
+                *d = *s;
+            }
+        }
+        self.len = at + n;
+    }
+
+    /// Appends one byte.
+    #[inline(always)]
+    pub(crate) fn push(&mut self, byte: u8) {
+        self.bytes[self.len] = byte;
+        self.len += 1;
+    }
 }
 
 impl<W: Write> CsvWriter<W> {
@@ -48,7 +101,7 @@ impl<W: Write> CsvWriter<W> {
         Ok(CsvWriter {
             out,
             n,
-            line: Vec::with_capacity(csv_line_bound(n)),
+            line: LineBuffer::new(csv_line_bound(n)),
             number: zmij::Buffer::new(),
         })
     }
@@ -58,32 +111,32 @@ impl<W: Write> CsvWriter<W> {
         let line = &mut self.line;
         let number = &mut self.number;
         line.clear();
-        line.extend_from_slice(number.format(s.t).as_bytes());
+        line.push_short(number.format(s.t).as_bytes());
         for v in [&s.q, &s.qd, &s.qdd, &s.qddd] {
             for x in &v[..self.n] {
                 line.push(b',');
                 // `x + 0.0` turns -0 into 0 and changes no other value.
-                line.extend_from_slice(number.format(x + 0.0).as_bytes());
+                line.push_short(number.format(x + 0.0).as_bytes());
             }
         }
         for x in s.tool.position.iter() {
             line.push(b',');
-            line.extend_from_slice(number.format(*x).as_bytes());
+            line.push_short(number.format(*x).as_bytes());
         }
         for c in 0..3 {
             for r in 0..3 {
                 line.push(b',');
-                line.extend_from_slice(number.format(s.tool.rotation[(r, c)]).as_bytes());
+                line.push_short(number.format(s.tool.rotation[(r, c)]).as_bytes());
             }
         }
         line.push(b'\n');
-        &self.line
+        self.line.as_slice()
     }
 
     /// Writes the line of `s`.
     pub fn write_sample(&mut self, s: &TrajectorySample) -> std::io::Result<()> {
         self.format_sample(s);
-        self.out.write_all(&self.line)
+        self.out.write_all(self.line.as_slice())
     }
 
     /// Flushes and returns the output.

@@ -51,7 +51,8 @@ pub fn quintic(h: f64, a: [f64; 3], b: [f64; 3]) -> [f64; 6] {
 }
 
 /// The polynomial `sum c_k theta^k` and its first `D - 1` derivatives with respect to `s`
-/// (`d/ds = (1/h) d/dtheta`), by Horner's scheme.
+/// (`d/ds = (1/h) d/dtheta`), by Horner's scheme: the reference for [`evaluate_many`].
+#[cfg(test)]
 pub fn evaluate<const K: usize, const D: usize>(c: &[f64; K], theta: f64, h: f64) -> [f64; D] {
     let mut out = [0.0; D];
     // Derivative d of the polynomial: sum_k k (k-1) ... (k-d+1) c_k theta^(k-d).
@@ -59,13 +60,58 @@ pub fn evaluate<const K: usize, const D: usize>(c: &[f64; K], theta: f64, h: f64
     for (d, slot) in out.iter_mut().enumerate() {
         let mut acc = 0.0;
         for k in (d..K).rev() {
-            let mut falling = 1.0;
-            for m in 0..d {
-                falling *= (k - m) as f64;
-            }
-            acc = acc * theta + falling * c[k];
+            acc = acc * theta + falling(k, d) * c[k];
         }
         *slot = acc * scale;
+        scale /= h;
+    }
+    out
+}
+
+/// `k (k-1) ... (k-d+1)`, the factor of `theta^(k-d)` in the `d`-th derivative of `theta^k`.
+#[inline(always)]
+const fn falling(k: usize, d: usize) -> f64 {
+    let mut out = 1.0;
+    let mut m = 0;
+    while m < d {
+        out *= (k - m) as f64;
+        m += 1;
+    }
+    out
+}
+
+/// [`evaluate`] for `L` polynomials at once, coefficients stored by power (`c[k][i]` is the
+/// coefficient of `theta^k` of polynomial `i`), the first `n` of them rounded up to a multiple
+/// of four (the others are left zero): `out[d][i]` is the `d`-th derivative of polynomial `i`.
+/// Each value is computed by the same operations in the same order as [`evaluate`] (so to the
+/// same bits); the work goes in fixed chunks of four polynomials, which vectorize.
+#[inline(always)]
+pub fn evaluate_many<const K: usize, const D: usize, const L: usize>(
+    c: &[[f64; L]; K],
+    n: usize,
+    theta: f64,
+    h: f64,
+) -> [[f64; L]; D] {
+    const W: usize = 4;
+    let chunks = n.div_ceil(W).min(L / W);
+    let mut out = [[0.0; L]; D];
+    let mut scale = 1.0;
+    for (d, slot) in out.iter_mut().enumerate() {
+        for chunk in 0..chunks {
+            let lanes = chunk * W..chunk * W + W;
+            let mut acc = [0.0; W];
+            for k in (d..K).rev() {
+                let f = falling(k, d);
+                let ck: &[f64; W] = c[k][lanes.clone()].try_into().expect("four lanes");
+                for i in 0..W {
+                    acc[i] = acc[i] * theta + f * ck[i];
+                }
+            }
+            let o: &mut [f64; W] = (&mut slot[lanes]).try_into().expect("four lanes");
+            for i in 0..W {
+                o[i] = acc[i] * scale;
+            }
+        }
         scale /= h;
     }
     out
@@ -99,6 +145,31 @@ mod tests {
                     "d = {d} at {theta}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn many_at_once_gives_the_bits_of_one_at_a_time() {
+        let polys: [[f64; 8]; 3] = [
+            [0.2, -1.0, 0.7, 0.3, -0.9, 0.4, 1.1, -0.6],
+            [1e-3, 2.5, -3.1, 0.0, 7.7, -0.01, 0.5, 9.0],
+            [-4.0, 0.125, 1.0 / 3.0, -2.0, 0.0, 6.0, -1e5, 3.3],
+        ];
+        let mut by_power = [[0.0; 4]; 8];
+        for (i, p) in polys.iter().enumerate() {
+            for k in 0..8 {
+                by_power[k][i] = p[k];
+            }
+        }
+        for theta in [0.0, 0.37, 0.999, 1.0] {
+            let many: [[f64; 4]; 4] = evaluate_many(&by_power, 3, theta, 0.013);
+            for (i, p) in polys.iter().enumerate() {
+                let one: [f64; 4] = evaluate(p, theta, 0.013);
+                for d in 0..4 {
+                    assert_eq!(many[d][i].to_bits(), one[d].to_bits(), "{i} {d} {theta}");
+                }
+            }
+            assert_eq!(many[0][3], 0.0);
         }
     }
 

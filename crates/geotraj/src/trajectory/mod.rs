@@ -23,7 +23,7 @@ pub use sampler::Sampler;
 
 use crate::error::Error;
 use crate::geodesic::{Geodesic, Guards};
-use crate::kinematics::{chain_frames, SpatialVector, ToolMotion};
+use crate::kinematics::{forward_kinematics, SpatialVector, ToolMotion};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::metric::{geodesic_derivatives, Metric};
 use crate::robot::Robot;
@@ -221,6 +221,7 @@ fn exact_point(
 /// `s1, s2, s3` the time derivatives of `s`: `qd = v s1`, `qdd = a s1^2 + v s2`,
 /// `qddd = j s1^3 + 3 a s1 s2 + v s3`, and the same for the tool's velocity, acceleration and
 /// jerk; position and rotation by forward kinematics.
+#[inline]
 pub(crate) fn assemble(
     robot: &Robot,
     t: f64,
@@ -231,11 +232,19 @@ pub(crate) fn assemble(
 ) -> Result<TrajectorySample, Error> {
     let (s1, s2, s3) = (phase.ds, phase.dds, phase.ddds);
     let n = robot.dof();
-    let qd = JointVector::from_fn(n, |i| p.v[i] * s1);
-    let qdd = JointVector::from_fn(n, |i| p.a[i] * s1 * s1 + p.v[i] * s2);
-    let qddd = JointVector::from_fn(n, |i| {
-        p.j[i] * s1 * s1 * s1 + 3.0 * p.a[i] * s1 * s2 + p.v[i] * s3
-    });
+    // On all lanes (zero past `n`, and zero times a finite rate stays zero): fixed-size loops.
+    let (v, a, j) = (p.v.lanes(), p.a.lanes(), p.j.lanes());
+    let qd = JointVector::from_lanes(n, &std::array::from_fn::<f64, MAX_JOINTS, _>(|i| v[i] * s1));
+    let qdd = JointVector::from_lanes(
+        n,
+        &std::array::from_fn::<f64, MAX_JOINTS, _>(|i| a[i] * s1 * s1 + v[i] * s2),
+    );
+    let qddd = JointVector::from_lanes(
+        n,
+        &std::array::from_fn::<f64, MAX_JOINTS, _>(|i| {
+            j[i] * s1 * s1 * s1 + 3.0 * a[i] * s1 * s2 + v[i] * s3
+        }),
+    );
     let chain = |v: &Vector3<f64>, a: &Vector3<f64>, j: &Vector3<f64>| {
         [
             v * s1,
@@ -246,7 +255,7 @@ pub(crate) fn assemble(
     let (pv, pa, pj) = (&p.tool.velocity, &p.tool.acceleration, &p.tool.jerk);
     let [vl, al, jl] = chain(&pv.linear, &pa.linear, &pj.linear);
     let [va, aa, ja] = chain(&pv.angular, &pa.angular, &pj.angular);
-    let frames = chain_frames(robot, &p.q);
+    let pose = forward_kinematics(robot, &p.q);
     let sample = TrajectorySample {
         t,
         s: phase.s,
@@ -255,8 +264,8 @@ pub(crate) fn assemble(
         qdd,
         qddd,
         tool: ToolSample {
-            position: frames.tool_position(),
-            rotation: *frames.tool.rotation.matrix(),
+            position: pose.translation.vector,
+            rotation: *pose.rotation.matrix(),
             velocity: SpatialVector {
                 linear: vl,
                 angular: va,
@@ -314,11 +323,13 @@ pub fn sample_at(
 struct StepInterpolant {
     s0: f64,
     h: f64,
-    /// Septic Hermite coefficients of each joint through `(q, v, a, j)` at both ends.
-    joints: [[f64; 8]; MAX_JOINTS],
-    /// Quintic Hermite coefficients of the tool's velocity along the path (linear x, y, z,
-    /// then angular) through its velocity, acceleration and jerk at both ends.
-    tool: [[f64; 6]; 6],
+    /// Septic Hermite coefficients through `(q, v, a, j)` at both ends, by power:
+    /// `joints[k][i]` is the coefficient of `theta^k` of joint `i`.
+    joints: [[f64; MAX_JOINTS]; 8],
+    /// Quintic Hermite coefficients of the tool's velocity along the path through its
+    /// velocity, acceleration and jerk at both ends, by power: `tool[k][c]` for component `c`
+    /// (linear x, y, z, then angular; two zero lanes pad it to a multiple of four).
+    tool: [[f64; 8]; 6],
 }
 
 /// Component `k` (linear x, y, z, angular x, y, z) of the tool's velocity, acceleration, jerk.
@@ -332,56 +343,50 @@ impl StepInterpolant {
         let mut out = StepInterpolant {
             s0,
             h,
-            joints: [[0.0; 8]; MAX_JOINTS],
-            tool: [[0.0; 6]; 6],
+            joints: [[0.0; MAX_JOINTS]; 8],
+            tool: [[0.0; 8]; 6],
         };
         for i in 0..n {
-            out.joints[i] = hermite::septic(
+            let c = hermite::septic(
                 h,
                 [a.q[i], a.v[i], a.a[i], a.j[i]],
                 [b.q[i], b.v[i], b.a[i], b.j[i]],
             );
+            for (k, ck) in c.into_iter().enumerate() {
+                out.joints[k][i] = ck;
+            }
         }
-        for k in 0..6 {
-            out.tool[k] =
-                hermite::quintic(h, tool_component(&a.tool, k), tool_component(&b.tool, k));
+        for m in 0..6 {
+            let c = hermite::quintic(h, tool_component(&a.tool, m), tool_component(&b.tool, m));
+            for (k, ck) in c.into_iter().enumerate() {
+                out.tool[k][m] = ck;
+            }
         }
         out
     }
 
+    #[inline]
     fn point(&self, n: usize, s: f64) -> PathPoint {
         let theta = (s - self.s0) / self.h;
-        let zero = JointVector::zeros(n);
-        let mut p = PathPoint {
-            q: zero,
-            v: zero,
-            a: zero,
-            j: zero,
-            tool: ToolMotion {
-                velocity: SpatialVector::default(),
-                acceleration: SpatialVector::default(),
-                jerk: SpatialVector::default(),
-            },
+        // Lanes past `n` have zero coefficients, hence zero values.
+        let [q, v, a, j]: [[f64; MAX_JOINTS]; 4] =
+            hermite::evaluate_many(&self.joints, n, theta, self.h);
+        let [tv, ta, tj]: [[f64; 8]; 3] = hermite::evaluate_many(&self.tool, 6, theta, self.h);
+        let spatial = |x: &[f64; 8]| SpatialVector {
+            linear: Vector3::new(x[0], x[1], x[2]),
+            angular: Vector3::new(x[3], x[4], x[5]),
         };
-        for i in 0..n {
-            let [q, v, a, j]: [f64; 4] = hermite::evaluate(&self.joints[i], theta, self.h);
-            (p.q[i], p.v[i], p.a[i], p.j[i]) = (q, v, a, j);
+        PathPoint {
+            q: JointVector::from_lanes(n, &q),
+            v: JointVector::from_lanes(n, &v),
+            a: JointVector::from_lanes(n, &a),
+            j: JointVector::from_lanes(n, &j),
+            tool: ToolMotion {
+                velocity: spatial(&tv),
+                acceleration: spatial(&ta),
+                jerk: spatial(&tj),
+            },
         }
-        for k in 0..6 {
-            let [v, a, j]: [f64; 3] = hermite::evaluate(&self.tool[k], theta, self.h);
-            for (x, value) in [
-                (&mut p.tool.velocity, v),
-                (&mut p.tool.acceleration, a),
-                (&mut p.tool.jerk, j),
-            ] {
-                if k < 3 {
-                    x.linear[k] = value;
-                } else {
-                    x.angular[k - 3] = value;
-                }
-            }
-        }
-        p
     }
 }
 
@@ -467,6 +472,7 @@ impl<'a> PathInterpolant<'a> {
     /// previous call) forward, and `cursor` set to it: `O(1)` amortized along increasing `s`,
     /// a binary search when `s` lies before the cursor's step. The step found, hence the
     /// value, is the one [`PathInterpolant::point`] finds.
+    #[inline]
     pub(crate) fn point_near(&self, s: f64, cursor: &mut usize) -> Result<PathPoint, Error> {
         let s = s.clamp(0.0, 1.0);
         if self.exact.is_some() {
@@ -507,9 +513,10 @@ pub fn sample_trajectory(
 ) -> Result<Trajectory, Error> {
     let sampler = Sampler::new(robot, metric, geodesic, options, guards)?;
     let mut samples = Vec::with_capacity(sampler.sample_count());
-    for sample in sampler {
-        samples.push(sample?);
-    }
+    sampler.try_for_each_sample(|s| {
+        samples.push(*s);
+        Ok::<(), Error>(())
+    })?;
     Ok(Trajectory {
         joint_names: robot.joint_names(),
         duration: options.duration,

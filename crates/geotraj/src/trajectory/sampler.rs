@@ -87,6 +87,7 @@ impl<'a> Sampler<'a> {
     ///
     /// Errors: a singular metric on a fixed-step path; durations so short that the time
     /// derivatives overflow ([`Error::InvalidParameter`]).
+    #[inline]
     pub fn sample(&mut self, k: usize) -> Result<TrajectorySample, Error> {
         let t = self.options.time(k);
         let phase = self.options.time_law.phase(t, self.options.duration);
@@ -103,9 +104,29 @@ impl<'a> Sampler<'a> {
     }
 }
 
+impl Sampler<'_> {
+    /// Calls `f` on each sample not yet taken, in time order, passing it by reference (one
+    /// sample is built at a time, in place: the fastest way through, as the streaming writers
+    /// use it). Stops at the first error, of the sampling (`E: From<Error>`) or of `f`.
+    #[inline]
+    pub fn try_for_each_sample<E: From<Error>>(
+        mut self,
+        mut f: impl FnMut(&TrajectorySample) -> Result<(), E>,
+    ) -> Result<(), E> {
+        while self.next < self.count && !self.failed {
+            let k = self.next;
+            self.next += 1;
+            let sample = self.sample(k)?;
+            f(&sample)?;
+        }
+        Ok(())
+    }
+}
+
 impl Iterator for Sampler<'_> {
     type Item = Result<TrajectorySample, Error>;
 
+    #[inline]
     fn next(&mut self) -> Option<Self::Item> {
         if self.failed || self.next >= self.count {
             return None;
