@@ -106,9 +106,7 @@ fn a_limit_violation_mid_stream_is_an_error_and_keeps_the_previous_file() {
         assert!(out.status.success());
         let e = String::from_utf8_lossy(&out.stderr).to_string();
         assert!(
-            e.contains(&format!(
-                "velocity limit violated: joint 1 (shoulder_pan) = "
-            )),
+            e.contains("velocity limit violated: joint 1 (shoulder_pan) = "),
             "{e}"
         );
         assert!(e.contains(&format!("at t = {at} s")), "{e}");
