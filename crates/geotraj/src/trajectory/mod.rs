@@ -5,6 +5,10 @@
 //! `qd = gamma' s'`, `qdd = gamma'' s'^2 + gamma' s''`,
 //! `qddd = gamma''' s'^3 + 3 gamma'' s' s'' + gamma' s'''`, where `gamma'' = -G^{-1} b` (eq. 5)
 //! and `gamma'''` is its exact derivative ([`crate::metric::geodesic_jerk`]).
+//!
+//! [`Sampler`] yields the samples one at a time (for streaming to a file: memory `O(1)` in the
+//! sample count, capped by [`MAX_STREAMED_SAMPLES`]); [`sample_trajectory`] collects them into
+//! a [`Trajectory`] (capped by [`MAX_SAMPLES`]); [`CsvWriter`] and [`JsonWriter`] write them.
 
 mod csv;
 mod hermite;
