@@ -5,18 +5,29 @@
 //! `qd = gamma' s'`, `qdd = gamma'' s'^2 + gamma' s''`,
 //! `qddd = gamma''' s'^3 + 3 gamma'' s' s'' + gamma' s'''`, where `gamma'' = -G^{-1} b` (eq. 5)
 //! and `gamma'''` is its exact derivative ([`crate::metric::geodesic_jerk`]).
+//!
+//! [`Sampler`] yields the samples one at a time (for streaming to a file: memory `O(1)` in the
+//! sample count, capped by [`MAX_STREAMED_SAMPLES`]); [`sample_trajectory`] collects them into
+//! a [`Trajectory`] (capped by [`MAX_SAMPLES`]); [`CsvWriter`] and [`JsonWriter`] write them.
 
+mod csv;
 mod hermite;
+mod json;
 mod report;
+mod sampler;
 
+pub use csv::{csv_header, csv_line_bound, write_csv, CsvWriter};
+pub use json::{ros_duration, write_json, JsonWriter};
 pub use report::{
-    cartesian_deviation, check_limits, check_position_limits, peak_joint_values, rotation_angle,
-    CartesianDeviation, PeakValues,
+    cartesian_deviation, check_limits, check_position_limits, check_sample_limits,
+    peak_joint_values, rotation_angle, CartesianDeviation, DeviationTracker, PeakTracker,
+    PeakValues,
 };
+pub use sampler::Sampler;
 
 use crate::error::Error;
 use crate::geodesic::{Geodesic, Guards};
-use crate::kinematics::{chain_frames, SpatialVector, ToolMotion};
+use crate::kinematics::{forward_kinematics, SpatialVector, ToolMotion};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::metric::{geodesic_derivatives, Metric};
 use crate::robot::Robot;
@@ -69,10 +80,18 @@ pub struct Trajectory {
     pub samples: Vec<TrajectorySample>,
 }
 
-/// The most samples a trajectory may have (`duration x rate`, checked by
-/// [`SamplingOptions::validate`] before anything is allocated): a 1000 s move at 1 kHz. A
-/// sample takes about 0.7 kB in memory and as much as a CSV line.
+/// The most samples an in-memory trajectory ([`Trajectory`], [`sample_trajectory`]) may have
+/// (`duration x rate`, checked by [`SamplingOptions::validate`] before anything is allocated):
+/// a 1000 s move at 1 kHz. A [`TrajectorySample`] takes `size_of::<TrajectorySample>()` bytes
+/// (about 0.6 kB) in memory.
 pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The most samples a streamed trajectory ([`Sampler::streamed`], written sample by sample
+/// to a file) may have, checked by [`SamplingOptions::validate_streamed`]: a 10^5 s move at
+/// 10 kHz. Memory stays `O(1)` in the sample count; the bound keeps a mistyped rate from
+/// running for hours (at about 1 us and 0.7 kB of CSV per sample, 10^9 samples are about
+/// 17 min and 700 GB, which a writer must also check against the free disk space).
+pub const MAX_STREAMED_SAMPLES: usize = 1_000_000_000;
 
 /// How to turn a path into samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,8 +114,21 @@ impl SamplingOptions {
         }
     }
 
-    /// Checks duration and rate, and that the sample count stays reasonable (at most 10^8).
+    /// Checks duration and rate, and that the sample count `duration x rate` is at most
+    /// [`MAX_SAMPLES`] (the cap for a trajectory held in memory).
     pub fn validate(&self) -> Result<(), Error> {
+        self.validate_with_cap(MAX_SAMPLES, "at most 1000000 (MAX_SAMPLES) for a trajectory held in memory; a trajectory written to a file streams and may have up to 1000000000 (MAX_STREAMED_SAMPLES)")
+    }
+
+    /// As [`SamplingOptions::validate`], with the streaming cap [`MAX_STREAMED_SAMPLES`].
+    pub fn validate_streamed(&self) -> Result<(), Error> {
+        self.validate_with_cap(
+            MAX_STREAMED_SAMPLES,
+            "at most 1000000000 (MAX_STREAMED_SAMPLES) for a streamed trajectory",
+        )
+    }
+
+    fn validate_with_cap(&self, cap: usize, requirement: &'static str) -> Result<(), Error> {
         if self.time_law == TimeLaw::Optimal {
             return Err(Error::InvalidParameter {
                 name: "time law optimal",
@@ -108,28 +140,47 @@ impl SamplingOptions {
         }
         check_duration(self.duration)?;
         Error::require_positive("sample rate", "positive and finite (Hz)", self.rate)?;
-        // Checked before any allocation: a sample holds about 0.7 kB, its CSV line as much.
-        if self.duration * self.rate > MAX_SAMPLES as f64 {
+        // Checked before any allocation or any sampling.
+        if self.duration * self.rate > cap as f64 {
             return Err(Error::InvalidParameter {
                 name: "number of samples (duration x rate)",
-                requirement: "at most 1000000 (MAX_SAMPLES)",
+                requirement,
                 value: self.duration * self.rate,
             });
         }
         Ok(())
     }
 
-    /// The sample times `k / rate` in `[0, T]`, with `T` last.
-    pub fn times(&self) -> Vec<f64> {
-        let count = (self.duration * self.rate * (1.0 + 1e-12)).floor() as usize;
-        let mut t: Vec<f64> = (0..=count).map(|k| k as f64 / self.rate).collect();
-        let last = *t.last().expect("at least t = 0");
-        if (self.duration - last).abs() <= 1e-9 * self.duration {
-            *t.last_mut().expect("non-empty") = self.duration;
+    /// `floor(T rate (1 + 1e-12))`: the index of the last sample at `k / rate`.
+    fn last_index(&self) -> usize {
+        (self.duration * self.rate * (1.0 + 1e-12)).floor() as usize
+    }
+
+    /// True when `T` is itself a sample `k / rate` (to 1e-9 relative): it then replaces it.
+    fn ends_on_grid(&self) -> bool {
+        let last = self.last_index() as f64 / self.rate;
+        (self.duration - last).abs() <= 1e-9 * self.duration
+    }
+
+    /// The number of samples: `m + 1` with `m = floor(T rate)` when `T = m / rate`, else
+    /// `m + 2` (the samples `k / rate` for `k <= m`, then `T`). Call after
+    /// [`SamplingOptions::validate`] (a valid duration and rate).
+    pub fn sample_count(&self) -> usize {
+        self.last_index() + if self.ends_on_grid() { 1 } else { 2 }
+    }
+
+    /// The time of sample `k` (`k < sample_count()`): `k / rate`, and `T` for the last one.
+    pub fn time(&self, k: usize) -> f64 {
+        if k + 1 >= self.sample_count() {
+            self.duration
         } else {
-            t.push(self.duration);
+            k as f64 / self.rate
         }
-        t
+    }
+
+    /// The sample times `k / rate` in `[0, T]`, with `T` last ([`SamplingOptions::time`]).
+    pub fn times(&self) -> Vec<f64> {
+        (0..self.sample_count()).map(|k| self.time(k)).collect()
     }
 }
 
@@ -174,6 +225,7 @@ fn exact_point(
 /// `s1, s2, s3` the time derivatives of `s`: `qd = v s1`, `qdd = a s1^2 + v s2`,
 /// `qddd = j s1^3 + 3 a s1 s2 + v s3`, and the same for the tool's velocity, acceleration and
 /// jerk; position and rotation by forward kinematics.
+#[inline]
 pub(crate) fn assemble(
     robot: &Robot,
     t: f64,
@@ -184,11 +236,19 @@ pub(crate) fn assemble(
 ) -> Result<TrajectorySample, Error> {
     let (s1, s2, s3) = (phase.ds, phase.dds, phase.ddds);
     let n = robot.dof();
-    let qd = JointVector::from_fn(n, |i| p.v[i] * s1);
-    let qdd = JointVector::from_fn(n, |i| p.a[i] * s1 * s1 + p.v[i] * s2);
-    let qddd = JointVector::from_fn(n, |i| {
-        p.j[i] * s1 * s1 * s1 + 3.0 * p.a[i] * s1 * s2 + p.v[i] * s3
-    });
+    // On all lanes (zero past `n`, and zero times a finite rate stays zero): fixed-size loops.
+    let (v, a, j) = (p.v.lanes(), p.a.lanes(), p.j.lanes());
+    let qd = JointVector::from_lanes(n, &std::array::from_fn::<f64, MAX_JOINTS, _>(|i| v[i] * s1));
+    let qdd = JointVector::from_lanes(
+        n,
+        &std::array::from_fn::<f64, MAX_JOINTS, _>(|i| a[i] * s1 * s1 + v[i] * s2),
+    );
+    let qddd = JointVector::from_lanes(
+        n,
+        &std::array::from_fn::<f64, MAX_JOINTS, _>(|i| {
+            j[i] * s1 * s1 * s1 + 3.0 * a[i] * s1 * s2 + v[i] * s3
+        }),
+    );
     let chain = |v: &Vector3<f64>, a: &Vector3<f64>, j: &Vector3<f64>| {
         [
             v * s1,
@@ -199,7 +259,7 @@ pub(crate) fn assemble(
     let (pv, pa, pj) = (&p.tool.velocity, &p.tool.acceleration, &p.tool.jerk);
     let [vl, al, jl] = chain(&pv.linear, &pa.linear, &pj.linear);
     let [va, aa, ja] = chain(&pv.angular, &pa.angular, &pj.angular);
-    let frames = chain_frames(robot, &p.q);
+    let pose = forward_kinematics(robot, &p.q);
     let sample = TrajectorySample {
         t,
         s: phase.s,
@@ -208,8 +268,8 @@ pub(crate) fn assemble(
         qdd,
         qddd,
         tool: ToolSample {
-            position: frames.tool_position(),
-            rotation: *frames.tool.rotation.matrix(),
+            position: pose.translation.vector,
+            rotation: *pose.rotation.matrix(),
             velocity: SpatialVector {
                 linear: vl,
                 angular: va,
@@ -267,11 +327,13 @@ pub fn sample_at(
 struct StepInterpolant {
     s0: f64,
     h: f64,
-    /// Septic Hermite coefficients of each joint through `(q, v, a, j)` at both ends.
-    joints: [[f64; 8]; MAX_JOINTS],
-    /// Quintic Hermite coefficients of the tool's velocity along the path (linear x, y, z,
-    /// then angular) through its velocity, acceleration and jerk at both ends.
-    tool: [[f64; 6]; 6],
+    /// Septic Hermite coefficients through `(q, v, a, j)` at both ends, by power:
+    /// `joints[k][i]` is the coefficient of `theta^k` of joint `i`.
+    joints: [[f64; MAX_JOINTS]; 8],
+    /// Quintic Hermite coefficients of the tool's velocity along the path through its
+    /// velocity, acceleration and jerk at both ends, by power: `tool[k][c]` for component `c`
+    /// (linear x, y, z, then angular; two zero lanes pad it to a multiple of four).
+    tool: [[f64; 8]; 6],
 }
 
 /// Component `k` (linear x, y, z, angular x, y, z) of the tool's velocity, acceleration, jerk.
@@ -285,56 +347,50 @@ impl StepInterpolant {
         let mut out = StepInterpolant {
             s0,
             h,
-            joints: [[0.0; 8]; MAX_JOINTS],
-            tool: [[0.0; 6]; 6],
+            joints: [[0.0; MAX_JOINTS]; 8],
+            tool: [[0.0; 8]; 6],
         };
         for i in 0..n {
-            out.joints[i] = hermite::septic(
+            let c = hermite::septic(
                 h,
                 [a.q[i], a.v[i], a.a[i], a.j[i]],
                 [b.q[i], b.v[i], b.a[i], b.j[i]],
             );
+            for (k, ck) in c.into_iter().enumerate() {
+                out.joints[k][i] = ck;
+            }
         }
-        for k in 0..6 {
-            out.tool[k] =
-                hermite::quintic(h, tool_component(&a.tool, k), tool_component(&b.tool, k));
+        for m in 0..6 {
+            let c = hermite::quintic(h, tool_component(&a.tool, m), tool_component(&b.tool, m));
+            for (k, ck) in c.into_iter().enumerate() {
+                out.tool[k][m] = ck;
+            }
         }
         out
     }
 
+    #[inline]
     fn point(&self, n: usize, s: f64) -> PathPoint {
         let theta = (s - self.s0) / self.h;
-        let zero = JointVector::zeros(n);
-        let mut p = PathPoint {
-            q: zero,
-            v: zero,
-            a: zero,
-            j: zero,
-            tool: ToolMotion {
-                velocity: SpatialVector::default(),
-                acceleration: SpatialVector::default(),
-                jerk: SpatialVector::default(),
-            },
+        // Lanes past `n` have zero coefficients, hence zero values.
+        let [q, v, a, j]: [[f64; MAX_JOINTS]; 4] =
+            hermite::evaluate_many(&self.joints, n, theta, self.h);
+        let [tv, ta, tj]: [[f64; 8]; 3] = hermite::evaluate_many(&self.tool, 6, theta, self.h);
+        let spatial = |x: &[f64; 8]| SpatialVector {
+            linear: Vector3::new(x[0], x[1], x[2]),
+            angular: Vector3::new(x[3], x[4], x[5]),
         };
-        for i in 0..n {
-            let [q, v, a, j]: [f64; 4] = hermite::evaluate(&self.joints[i], theta, self.h);
-            (p.q[i], p.v[i], p.a[i], p.j[i]) = (q, v, a, j);
+        PathPoint {
+            q: JointVector::from_lanes(n, &q),
+            v: JointVector::from_lanes(n, &v),
+            a: JointVector::from_lanes(n, &a),
+            j: JointVector::from_lanes(n, &j),
+            tool: ToolMotion {
+                velocity: spatial(&tv),
+                acceleration: spatial(&ta),
+                jerk: spatial(&tj),
+            },
         }
-        for k in 0..6 {
-            let [v, a, j]: [f64; 3] = hermite::evaluate(&self.tool[k], theta, self.h);
-            for (x, value) in [
-                (&mut p.tool.velocity, v),
-                (&mut p.tool.acceleration, a),
-                (&mut p.tool.jerk, j),
-            ] {
-                if k < 3 {
-                    x.linear[k] = value;
-                } else {
-                    x.angular[k - 3] = value;
-                }
-            }
-        }
-        p
     }
 }
 
@@ -415,6 +471,31 @@ impl<'a> PathInterpolant<'a> {
             .saturating_sub(1);
         Ok(self.steps[k].point(self.n, s))
     }
+
+    /// As [`PathInterpolant::point`], the step searched from `cursor` (the step of the
+    /// previous call) forward, and `cursor` set to it: `O(1)` amortized along increasing `s`,
+    /// a binary search when `s` lies before the cursor's step. The step found, hence the
+    /// value, is the one [`PathInterpolant::point`] finds.
+    #[inline]
+    pub(crate) fn point_near(&self, s: f64, cursor: &mut usize) -> Result<PathPoint, Error> {
+        let s = s.clamp(0.0, 1.0);
+        if self.exact.is_some() {
+            return self.point(s);
+        }
+        let mut k = (*cursor).min(self.steps.len() - 1);
+        if self.steps[k].s0 > s {
+            k = self
+                .steps
+                .partition_point(|st| st.s0 <= s)
+                .saturating_sub(1);
+        } else {
+            while k + 1 < self.steps.len() && self.steps[k + 1].s0 <= s {
+                k += 1;
+            }
+        }
+        *cursor = k;
+        Ok(self.steps[k].point(self.n, s))
+    }
 }
 
 /// Samples `geodesic` over `[0, T]` at `options.rate`, with all derivatives.
@@ -434,22 +515,12 @@ pub fn sample_trajectory(
     options: &SamplingOptions,
     guards: &Guards,
 ) -> Result<Trajectory, Error> {
-    options.validate()?;
-    let path = PathInterpolant::new(robot, metric, geodesic, guards)?;
-    let times = options.times();
-    let mut samples = Vec::with_capacity(times.len());
-    for t in times {
-        let phase = options.time_law.phase(t, options.duration);
-        let s = phase.s.clamp(0.0, 1.0);
-        samples.push(assemble(
-            robot,
-            t,
-            options.duration,
-            &phase,
-            &path.point(s)?,
-            guards,
-        )?);
-    }
+    let sampler = Sampler::new(robot, metric, geodesic, options, guards)?;
+    let mut samples = Vec::with_capacity(sampler.sample_count());
+    sampler.try_for_each_sample(|s| {
+        samples.push(*s);
+        Ok::<(), Error>(())
+    })?;
     Ok(Trajectory {
         joint_names: robot.joint_names(),
         duration: options.duration,
