@@ -102,6 +102,12 @@ pub fn plan_summary(f: &PlanFacts) -> String {
                 "solver              Chebyshev collocation (no integrator; see below)"
             );
         }
+        SolvedBy::ClosedForm { .. } => {
+            let _ = writeln!(
+                s,
+                "solver              closed form checked by collocation (no integrator; see below)"
+            );
+        }
     }
     match &f.optimal {
         Some((profile, _)) => {
@@ -206,6 +212,23 @@ pub fn plan_summary(f: &PlanFacts) -> String {
                 s,
                 "integration         {} steps, {} right-hand-side evaluations",
                 rep.steps, rep.evaluations
+            );
+        }
+        SolvedBy::ClosedForm {
+            degree,
+            correction,
+            tail,
+        } => {
+            let _ = writeln!(
+                s,
+                "closed form         the straight tool line by inverse kinematics at degree \
+                 {degree} ({} grids, {} evaluations), accepted as the geodesic",
+                rep.iterations, rep.evaluations
+            );
+            let _ = writeln!(
+                s,
+                "collocation error   {correction:.1e} correction, {tail:.1e} last Chebyshev \
+                 coefficients (rad; endpoints exact)"
             );
         }
         SolvedBy::Collocation {

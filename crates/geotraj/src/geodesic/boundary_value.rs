@@ -2,6 +2,7 @@
 //! shooting ([`super::shooting`]) or Chebyshev collocation ([`super::collocation`]).
 
 use super::collocation::chebyshev::MAX_CACHED_DEGREE;
+use super::collocation::closed_form::closed_form_solution;
 use super::collocation::continuation::{continue_to_goal, Continued};
 use super::collocation::preconditioned_iteration::{
     solve_by_collocation, CollocationOptions, CollocationSolution,
@@ -44,6 +45,12 @@ pub struct BoundaryValueOptions {
     pub method: BoundaryValueMethod,
     /// The collocation's options (when it is used).
     pub collocation: CollocationOptions,
+    /// Try the closed form of docs/design.md section 4 as the solution first, where it can be
+    /// exact (the pose metric on a 6-joint arm, [`InitialGuess::ClosedForm`], DOPRI5): it is
+    /// accepted when it passes the collocation solver's convergence test at
+    /// `collocation.tolerance` (see [`SolvedBy::ClosedForm`]); otherwise the solve goes on as
+    /// without it. `false`: always the full solve.
+    pub check_closed_form: bool,
 }
 
 /// How the boundary-value problem is solved.
@@ -91,6 +98,7 @@ impl Default for BoundaryValueOptions {
             guards: Guards::default(),
             method: BoundaryValueMethod::Auto,
             collocation: CollocationOptions::default(),
+            check_closed_form: true,
         }
     }
 }
@@ -149,6 +157,19 @@ pub enum SolvedBy {
         /// Newton solves of the continuation in the goal, for a long move on which the
         /// iteration from the joint line did not contract (0: it did).
         continuation_solves: usize,
+    },
+    /// The closed form (the straight tool line with uniformly turning orientation, sampled by
+    /// inverse kinematics at Chebyshev-Lobatto nodes), accepted because its polynomial passed
+    /// the collocation solver's convergence test: the endpoints are exact (`residual` is 0),
+    /// `steps` is the degree, `iterations` the grids sampled, `evaluations` the forward
+    /// kinematics of the inverse kinematics and the residual evaluations.
+    ClosedForm {
+        /// The polynomial degree.
+        degree: usize,
+        /// The collocation correction `|dQ|_inf` of the polynomial (rad or m).
+        correction: f64,
+        /// The size of the last two Chebyshev coefficients (rad or m).
+        tail: f64,
     },
 }
 
@@ -230,6 +251,20 @@ pub fn solve_geodesic(
         ..options.collocation
     };
     let speed_limit = options.guards.runaway_factor * q1.sub(&q0).max_abs().max(1e-3);
+    if closed_form_applies(robot, metric, options) {
+        let tried = closed_form_solution(
+            robot,
+            metric,
+            &q0,
+            &q1,
+            options.collocation.tolerance,
+            options.tolerance,
+            options.collocation.singular_threshold,
+        );
+        if let Ok(c) = tried {
+            return Ok(from_closed_form(c, q1));
+        }
+    }
     let mut failures: Vec<AttemptFailure> = Vec::new();
     // The initial velocity of the continuation's unresolved polynomial, a start for shooting.
     let mut collocation_start = None;
@@ -379,6 +414,43 @@ fn choose_method(metric: &Metric, options: &BoundaryValueOptions) -> BoundaryVal
             }
         }
         m => m,
+    }
+}
+
+/// Whether [`solve_geodesic`] tries the closed form as the solution first: where it can be
+/// exact (the pose metric on a 6-joint arm) and the caller asked for the closed-form start
+/// and an adaptive integration (RK4 is the paper's method, kept as it is).
+fn closed_form_applies(robot: &Robot, metric: &Metric, options: &BoundaryValueOptions) -> bool {
+    options.check_closed_form
+        && robot.dof() == 6
+        && metric.as_pure_pose().is_some()
+        && options.initial_guess == InitialGuess::ClosedForm
+        && options.method != BoundaryValueMethod::Collocation
+        && matches!(options.integrator, Integrator::Dopri5(_))
+}
+
+/// The [`Geodesic`] of an accepted closed form.
+fn from_closed_form(c: CollocationSolution, goal: JointVector) -> Geodesic {
+    let degree = c.grid.degree();
+    let initial_velocity = c.v[0];
+    Geodesic {
+        path: GeodesicPath::polynomial(c.grid, c.q, c.v),
+        initial_velocity,
+        goal,
+        report: SolveReport {
+            iterations: c.iterations,
+            residual: 0.0,
+            guess: GuessUsed::ClosedForm,
+            guess_failure: None,
+            steps: degree,
+            evaluations: c.evaluations,
+            method: SolvedBy::ClosedForm {
+                degree,
+                correction: c.correction,
+                tail: c.tail,
+            },
+            failures: Vec::new(),
+        },
     }
 }
 

@@ -81,6 +81,7 @@ impl PlanSummary {
             solved_by: match report.method {
                 SolvedBy::Shooting => "shooting",
                 SolvedBy::Collocation { .. } => "collocation",
+                SolvedBy::ClosedForm { .. } => "closed form",
             },
             iterations: report.iterations,
             steps: report.steps,

@@ -7,6 +7,7 @@
 
 mod anderson;
 pub(crate) mod chebyshev;
+pub(crate) mod closed_form;
 pub(crate) mod continuation;
 pub(crate) mod frozen_linearization;
 pub(crate) mod newton;
