@@ -222,8 +222,8 @@ pub fn plan_summary(f: &PlanFacts) -> String {
             let _ = writeln!(
                 s,
                 "closed form         the straight tool line by inverse kinematics at degree \
-                 {degree} ({} grids, {} evaluations), accepted as the geodesic",
-                rep.iterations, rep.evaluations
+                 {degree} ({} evaluations), accepted as the geodesic",
+                rep.evaluations
             );
             let _ = writeln!(
                 s,

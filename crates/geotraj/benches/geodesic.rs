@@ -1,4 +1,5 @@
-//! `cargo bench`: the geodesic right-hand side, the paper's boundary-value solve, and sampling.
+//! `cargo bench`: the geodesic right-hand side, the paper's boundary-value solve (with and
+//! without the closed-form check), and sampling.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Guards};
@@ -95,6 +96,26 @@ fn bench_paper(c: &mut Criterion) {
             .unwrap()
         })
     });
+    // The same solve without the closed-form check: one DOPRI5 integration at 1e-12.
+    let full = BoundaryValueOptions {
+        check_closed_form: false,
+        ..Default::default()
+    };
+    c.bench_function(
+        "paper boundary-value solve (full, no closed-form check)",
+        |b| {
+            b.iter(|| {
+                solve_geodesic(
+                    &robot,
+                    &metric,
+                    black_box(&TABLE3_START),
+                    &TABLE3_GOAL,
+                    &full,
+                )
+                .unwrap()
+            })
+        },
+    );
     let geodesic = solve_geodesic(&robot, &metric, &TABLE3_START, &TABLE3_GOAL, &options).unwrap();
     let sampling = SamplingOptions::uniform(DURATION, 1000.0);
     c.bench_function("paper trajectory 5 s at 1 kHz", |b| {

@@ -161,8 +161,9 @@ pub enum SolvedBy {
     /// The closed form (the straight tool line with uniformly turning orientation, sampled by
     /// inverse kinematics at Chebyshev-Lobatto nodes), accepted because its polynomial passed
     /// the collocation solver's convergence test: the endpoints are exact (`residual` is 0),
-    /// `steps` is the degree, `iterations` the grids sampled, `evaluations` the forward
-    /// kinematics of the inverse kinematics and the residual evaluations.
+    /// `steps` is the degree, `iterations` 0 (no Newton or collocation iteration),
+    /// `evaluations` the forward kinematics of the inverse kinematics and the residual
+    /// evaluations.
     ClosedForm {
         /// The polynomial degree.
         degree: usize,
@@ -260,6 +261,7 @@ pub fn solve_geodesic(
             options.collocation.tolerance,
             options.tolerance,
             options.collocation.singular_threshold,
+            options.guards.deadline.as_ref(),
         );
         if let Ok(c) = tried {
             return Ok(from_closed_form(c, q1));
@@ -438,7 +440,7 @@ fn from_closed_form(c: CollocationSolution, goal: JointVector) -> Geodesic {
         initial_velocity,
         goal,
         report: SolveReport {
-            iterations: c.iterations,
+            iterations: 0,
             residual: 0.0,
             guess: GuessUsed::ClosedForm,
             guess_failure: None,

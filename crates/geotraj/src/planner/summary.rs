@@ -31,7 +31,7 @@ pub struct PlanSummary {
     pub peak_acceleration: f64,
     /// Largest `|qddd|` (rad/s^3).
     pub peak_jerk: f64,
-    /// `"shooting"` or `"collocation"`.
+    /// `"shooting"`, `"collocation"` or `"closed form"`.
     pub solved_by: &'static str,
     /// Newton or collocation iterations.
     pub iterations: usize,

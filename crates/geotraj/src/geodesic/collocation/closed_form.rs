@@ -23,6 +23,7 @@
 
 use super::chebyshev::ChebyshevGrid;
 use super::preconditioned_iteration::CollocationSolution;
+use crate::geodesic::{check_deadline, Deadline};
 use crate::kinematics::{chain_frames, jacobian, velocity_product, ChainFrames};
 use crate::linalg::JointVector;
 use crate::metric::{solve_metric, Metric, ResidualGeometry};
@@ -53,6 +54,8 @@ pub(crate) enum Rejection {
     SingularMetric,
     /// The collocation correction (rad or m) is above the tolerance: not the geodesic.
     NotGeodesic { correction: f64 },
+    /// The solve's deadline passed (the full solve that follows reports it).
+    Deadline,
 }
 
 /// The tool line of the closed form: start pose and the twist per unit path parameter.
@@ -280,7 +283,9 @@ fn correction(
 
 /// The closed form from `q0` to `q1` as a collocation solution of `metric`'s geodesic equation
 /// to `tolerance` (rad or m: the correction and the last Chebyshev coefficients), or why not.
-/// `end_tolerance` (rad) bounds how far the line's end may be from `q1`.
+/// `end_tolerance` (rad) bounds how far the line's end may be from `q1`; the `deadline` is
+/// checked before each grid.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn closed_form_solution(
     robot: &Robot,
     metric: &Metric,
@@ -289,10 +294,13 @@ pub(crate) fn closed_form_solution(
     tolerance: f64,
     end_tolerance: f64,
     singular_threshold: f64,
+    deadline: Option<&Deadline>,
 ) -> Result<CollocationSolution, Rejection> {
     if robot.dof() != 6 {
         return Err(Rejection::NotSixJoints);
     }
+    let on_time = || check_deadline(deadline).map_err(|_| Rejection::Deadline);
+    on_time()?;
     let line = ToolLine::new(&chain_frames(robot, q0), &chain_frames(robot, q1));
     let mut evaluations = 0;
     let mut grid = ChebyshevGrid::cached(FIRST_DEGREE).ok_or(Rejection::Unresolved {
@@ -318,6 +326,7 @@ pub(crate) fn closed_form_solution(
         if degree > MAX_DEGREE {
             return Err(Rejection::Unresolved { tail });
         }
+        on_time()?;
         let finer = ChebyshevGrid::cached(degree).ok_or(Rejection::Unresolved { tail })?;
         let previous = Some((grid, q.as_slice()));
         q = node_values(
@@ -332,6 +341,7 @@ pub(crate) fn closed_form_solution(
         grid = finer;
         iterations += 1;
     }
+    on_time()?;
     let (correction, v) = correction(robot, metric, grid, &q, singular_threshold)?;
     evaluations += grid.degree() - 1;
     if !(correction <= tolerance) {
@@ -368,7 +378,16 @@ mod tests {
         q0: &[f64],
         q1: &[f64],
     ) -> Result<CollocationSolution, Rejection> {
-        closed_form_solution(robot, metric, &vector(q0), &vector(q1), 1e-12, 1e-10, 1e-12)
+        closed_form_solution(
+            robot,
+            metric,
+            &vector(q0),
+            &vector(q1),
+            1e-12,
+            1e-10,
+            1e-12,
+            None,
+        )
     }
 
     #[test]
