@@ -6,7 +6,7 @@
 //! evaluations over the planned moves.
 //!
 //! `cargo run --release -p geotraj --example cost_survey [-- MOVES [CHAINS]] [--full]`
-//! (default 100 moves per arm and metric, 4 chains). `--full` turns off the closed-form check
+//! (default 100 moves per arm and metric, 4 chains; each solve within 1 s). `--full` turns off the closed-form check
 //! ([`geotraj::geodesic::BoundaryValueOptions::check_closed_form`]). `VERBOSE=1` prints the
 //! slowest move of each row.
 
@@ -15,6 +15,10 @@ mod cost_survey;
 
 use cost_survey::{arms, metric_for, moves, quantile, solve, METRICS};
 use geotraj::geodesic::BoundaryValueOptions;
+use std::time::Duration;
+
+/// The time budget of one solve: a move that takes longer counts as failed and costs this much.
+const BUDGET: Duration = Duration::from_secs(1);
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -49,7 +53,7 @@ fn main() {
                 .iter()
                 .map(|(q0, q1)| {
                     (
-                        solve(&arm.robot, &metric, q0, q1, &options),
+                        solve(&arm.robot, &metric, q0, q1, &options, Some(BUDGET)),
                         q0.clone(),
                         q1.clone(),
                     )
@@ -83,9 +87,17 @@ fn main() {
                     .iter()
                     .max_by(|a, b| a.0.time.cmp(&b.0.time))
                     .expect("a move");
+                let s = &slowest.0;
                 println!(
-                    "    slowest: {:?} -> {:?}: {:?}",
-                    slowest.1, slowest.2, slowest.0
+                    "    slowest: {:?} -> {:?}: {:.3} ms, {}",
+                    slowest.1,
+                    slowest.2,
+                    s.time.as_secs_f64() * 1e3,
+                    match (&s.error, s.evaluations) {
+                        (Some(e), _) => e.clone(),
+                        (None, Some(k)) => format!("{k} evaluations"),
+                        (None, None) => String::new(),
+                    }
                 );
             }
         }

@@ -1,6 +1,6 @@
-//! The cost survey of seeded random moves (issue 22, floor 6), shared by
-//! `tests/cost_survey.rs` (a small sample, bounded by deterministic cost measures) and
-//! `examples/cost_survey.rs` (the full survey with wall times).
+//! The cost survey of seeded random moves (issue 22, floor 6): the arms, metrics and moves of
+//! `examples/cost_survey.rs`, kept with the tests' shared code so that a test on a small
+//! sample can use the same cases.
 //!
 //! An arm is a built-in robot, a vendored URDF or a seeded random DH chain of 7 to 12 joints;
 //! each is surveyed in every metric that applies to it: `pose` (6 joints or fewer),
@@ -8,7 +8,6 @@
 //! moving link has inertia). A move starts inside the limits (15 % of the range clear of them)
 //! and moves every joint by up to 0.2, 1 or 2 rad (m for a prismatic joint: a tenth of that),
 //! clamped 0.01 inside the limits.
-#![allow(dead_code)] // The test and the example use different parts.
 
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions, Deadline};
 use geotraj::metric::{parse_metric, Metric};
@@ -162,21 +161,19 @@ pub struct Solve {
     pub error: Option<String>,
 }
 
-/// The time budget of one solve: a move that takes longer counts as failed (its error is
-/// [`geotraj::Error::SolveTimeExceeded`]) and costs this much.
-pub const BUDGET: Duration = Duration::from_secs(1);
-
-/// Solves the move with `options` within [`BUDGET`], timing it.
+/// Solves the move with `options` within `budget` (a move that takes longer counts as failed,
+/// with [`geotraj::Error::SolveTimeExceeded`]), timing it.
 pub fn solve(
     robot: &Robot,
     metric: &Metric,
     q0: &[f64],
     q1: &[f64],
     options: &BoundaryValueOptions,
+    budget: Option<Duration>,
 ) -> Solve {
     let start = Instant::now();
     let mut options = *options;
-    options.guards.deadline = Deadline::after(BUDGET);
+    options.guards.deadline = budget.and_then(Deadline::after);
     let result = solve_geodesic(robot, metric, q0, q1, &options);
     let time = start.elapsed();
     match result {

@@ -238,7 +238,7 @@ fn node_values(
     }
     let end = nodes.len() - 1;
     let distance = q[end].sub(q1).max_abs();
-    if !(distance <= end_tolerance) {
+    if distance.is_nan() || distance > end_tolerance {
         return Err(Rejection::OtherBranch { distance });
     }
     q[end] = *q1;
@@ -344,7 +344,7 @@ pub(crate) fn closed_form_solution(
     on_time()?;
     let (correction, v) = correction(robot, metric, grid, &q, singular_threshold)?;
     evaluations += grid.degree() - 1;
-    if !(correction <= tolerance) {
+    if correction.is_nan() || correction > tolerance {
         return Err(Rejection::NotGeodesic { correction });
     }
     let tail = grid.tail(&q);
