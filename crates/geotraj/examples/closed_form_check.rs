@@ -1,5 +1,5 @@
 //! The boundary-value solve with and without the closed-form check (docs/design.md section 4),
-//! side by side on the paper's move and random non-singular moves of the RS06L, UR5 and KR16
+//! side by side on the paper's move and random non-singular moves of the RS06L, the UR5 and the KR16 (its vendored URDF)
 //! under the pose metric: the median solve time of each method, alternating the two on every
 //! repetition, and the tool's largest distance from the straight line and the endpoint error of
 //! each solution.
@@ -11,6 +11,7 @@ use geotraj::kinematics::forward_kinematics;
 use geotraj::metric::Metric;
 use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
 use geotraj::robot::builtin::builtin_robot;
+use geotraj::robot::urdf::robot_from_urdf;
 use geotraj::Robot;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
@@ -54,10 +55,27 @@ fn main() {
         TABLE3_GOAL.to_vec(),
     )];
     let mut rng = StdRng::seed_from_u64(5);
-    for name in ["rs06l", "ur5", "kr16"] {
-        let Some(robot) = builtin_robot(name) else {
-            eprintln!("no built-in robot {name}");
-            continue;
+    let kr16 = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/robots/kuka_kr16_2.urdf"
+    ))
+    .map_err(|e| e.to_string())
+    .and_then(|text| robot_from_urdf(&text, None, Some("tool0")).map_err(|e| e.to_string()));
+    let robots = [
+        (
+            "rs06l",
+            builtin_robot("rs06l").ok_or("no rs06l".to_string()),
+        ),
+        ("ur5", builtin_robot("ur5").ok_or("no ur5".to_string())),
+        ("kr16", kr16),
+    ];
+    for (name, robot) in robots {
+        let robot = match robot {
+            Ok(r) => r,
+            Err(e) => {
+                eprintln!("{name}: {e}");
+                continue;
+            }
         };
         let mut found = 0;
         while found < 3 {
