@@ -26,7 +26,7 @@ def test_paper_move_runs_on_the_straight_line(rs06l):
     assert np.max(np.abs(plan.q[0] - PAPER_START)) == 0.0
     assert np.max(np.abs(plan.q[-1] - PAPER_GOAL)) < 1e-9
     assert plan.report["line_deviation"] < 1e-9
-    assert plan.report["solved_by"] == "shooting"
+    assert plan.report["solved_by"] == "closed form"
     assert plan.report["length"] <= plan.report["joint_line_length"]
 
 
