@@ -27,12 +27,18 @@
 //!   ([`crate::time_optimal::time_optimal_trajectory`]);
 //! - the joint position and velocity limits along every sample ([`LimitPolicy`]).
 
+mod auto;
 mod endpoint;
 mod named;
 mod options;
 mod plan;
+mod precheck;
 mod summary;
 
+pub use auto::{
+    continuation, joint_term_scale, path_within_limits, refine, regularized, MetricChoice,
+    LAMBDA_LADDER,
+};
 pub use endpoint::Endpoint;
 pub use named::NamedOptions;
 pub use options::{
@@ -40,6 +46,10 @@ pub use options::{
     DEFAULT_LENGTH_SCALE, DEFAULT_MAX_SOLVE_TIME,
 };
 pub use plan::{BranchChoice, Plan};
+pub use precheck::{
+    branch_change, configuration_branch, describe_branch_change, lift_line, line_is_clear,
+    precheck_move, straight_line_stop, BRANCH_MARGIN, GRID_POINTS,
+};
 pub use summary::PlanSummary;
 
 use crate::error::Error;
@@ -106,6 +116,38 @@ impl<'a> Planner<'a> {
         let mut bv = self.options.boundary_value();
         bv.guards.deadline = self.options.max_solve_time.and_then(Deadline::after);
         match (from.into(), to.into()) {
+            (Endpoint::Joints(a), Endpoint::Joints(b)) if self.options.auto_metric => {
+                self.plan_auto(&a, &b, &bv)
+            }
+            (Endpoint::Joints(a), Endpoint::Pose(pose)) if self.options.auto_metric => {
+                let t0 = Instant::now();
+                let (selection, choice) = self.select_branch_auto("start", &a, &pose, &bv)?;
+                let solve_time = t0.elapsed();
+                let mut plan = self.finish(
+                    selection.geodesic().clone(),
+                    selection.chosen_metric().clone(),
+                    Some(BranchChoice::Goal(selection)),
+                    solve_time,
+                )?;
+                plan.metric_choice = Some(choice);
+                Ok(plan)
+            }
+            (Endpoint::Pose(pose), Endpoint::Joints(b)) if self.options.auto_metric => {
+                let t0 = Instant::now();
+                let (selection, choice) = self.select_branch_auto("goal", &b, &pose, &bv)?;
+                let start = selection.goal().to_vec();
+                let metric = selection.chosen_metric().clone();
+                let geodesic = solve_geodesic(self.robot, &metric, &start, &b, &bv)?;
+                let solve_time = t0.elapsed();
+                let mut plan = self.finish(
+                    geodesic,
+                    metric,
+                    Some(BranchChoice::Start(selection)),
+                    solve_time,
+                )?;
+                plan.metric_choice = Some(choice);
+                Ok(plan)
+            }
             (Endpoint::Joints(a), Endpoint::Joints(b)) => {
                 let (geodesic, solve_time) = self.solve(&a, &b, &bv)?;
                 self.finish(geodesic, self.metric.clone(), None, solve_time)
@@ -151,6 +193,9 @@ impl<'a> Planner<'a> {
         let q0 = self.robot.check_configuration("start", q0)?;
         let q1 = self.robot.check_configuration("goal", q1)?;
         let t0 = Instant::now();
+        if self.options.precheck {
+            precheck_move(self.robot, &self.metric, &q0, &q1, bv)?;
+        }
         let geodesic = solve_geodesic(self.robot, &self.metric, &q0, &q1, bv)?;
         Ok((geodesic, t0.elapsed()))
     }
@@ -174,6 +219,95 @@ impl<'a> Planner<'a> {
             ..Default::default()
         };
         solve_to_pose(self.robot, &self.metric, q, pose, &options)
+    }
+
+    /// A move between two configurations in the metric chosen for it
+    /// ([`PlanOptions::auto_metric`]; the `auto` module's docs): the pose geodesic, else the
+    /// continuation's smallest regularization that plans within the limits, else the joint
+    /// geodesic; the last one's error when none plans.
+    fn plan_auto(&self, a: &[f64], b: &[f64], bv: &BoundaryValueOptions) -> Result<Plan, Error> {
+        let t0 = Instant::now();
+        let pose = self
+            .solve(a, b, bv)
+            .and_then(|(g, t)| self.finish(g, self.metric.clone(), None, t));
+        match pose {
+            Ok(mut plan) => {
+                plan.metric_choice = Some(MetricChoice::Pose);
+                return Ok(plan);
+            }
+            Err(e) if !is_path_failure(&e) => return Err(e),
+            Err(_) => {}
+        }
+        let q0 = self.robot.check_configuration("start", a)?;
+        let q1 = self.robot.check_configuration("goal", b)?;
+        let passing = continuation(
+            self.robot,
+            &self.metric,
+            &q0,
+            &q1,
+            bv,
+            self.options.time_law,
+            self.options.duration,
+        )?;
+        for (coarse, metric, choice) in passing.into_iter().rev() {
+            let geodesic = match refine(self.robot, &metric, &q0, &q1, &coarse, bv) {
+                Ok(g) => g,
+                Err(e @ Error::SolveTimeExceeded { .. }) => return Err(e),
+                Err(_) => continue,
+            };
+            match self.finish(geodesic, metric, None, t0.elapsed()) {
+                Ok(mut plan) => {
+                    plan.metric_choice = Some(choice);
+                    return Ok(plan);
+                }
+                Err(e) if is_path_failure(&e) => {}
+                Err(e) => return Err(e),
+            }
+        }
+        let joint = Metric::joint(self.robot.dof());
+        let geodesic = solve_geodesic(self.robot, &joint, &q0, &q1, bv)?;
+        let mut plan = self.finish(geodesic, joint, None, t0.elapsed())?;
+        plan.metric_choice = Some(MetricChoice::Joint);
+        Ok(plan)
+    }
+
+    /// The branch of a pose end in the metric chosen for it: the planner's metric (with the
+    /// pose end's regularized retry), else the joint metric.
+    fn select_branch_auto(
+        &self,
+        what: &str,
+        q: &[f64],
+        pose: &IsometryMatrix3<f64>,
+        bv: &BoundaryValueOptions,
+    ) -> Result<(PoseGoalPlan, MetricChoice), Error> {
+        match self.select_branch(what, q, pose, bv) {
+            Ok(selection) => {
+                let choice = if *selection.chosen_metric() == self.metric {
+                    MetricChoice::Pose
+                } else {
+                    let lambda = self.options.pose_end.regularization.unwrap_or(0.0);
+                    MetricChoice::Regularized {
+                        lambda,
+                        joint_weight: lambda,
+                    }
+                };
+                Ok((selection, choice))
+            }
+            Err(e) if is_path_failure(&e) || matches!(e, Error::NoBranchReached { .. }) => {
+                let p = &self.options.pose_end;
+                let options = GoalOptions {
+                    boundary_value: *bv,
+                    regularization: None,
+                    all_branches: p.all_branches,
+                    allow_singular_goal: p.allow_singular_goal,
+                    ..Default::default()
+                };
+                let joint = Metric::joint(self.robot.dof());
+                let selection = solve_to_pose(self.robot, &joint, q, pose, &options)?;
+                Ok((selection, MetricChoice::Joint))
+            }
+            Err(e) => Err(e),
+        }
     }
 
     /// The limits of the time-optimal law: the options' over the robot's.
@@ -230,6 +364,26 @@ impl<'a> Planner<'a> {
             profile,
             solve_time,
             sample_time,
+            metric_choice: None,
         })
     }
+}
+
+/// True for the errors of a move whose path the metric cannot give (a singularity, a branch
+/// change, non-convergence, a joint limit crossed on the way), after which
+/// [`PlanOptions::auto_metric`] tries the next metric; false for invalid input and a used-up
+/// work budget.
+fn is_path_failure(e: &Error) -> bool {
+    matches!(
+        e,
+        Error::Singularity { .. }
+            | Error::BranchChange { .. }
+            | Error::NoConvergence { .. }
+            | Error::Unsolved { .. }
+            | Error::CollocationNoConvergence { .. }
+            | Error::SingularMetric { .. }
+            | Error::Runaway { .. }
+            | Error::LimitViolation { .. }
+            | Error::RankDeficientMetric { .. }
+    )
 }

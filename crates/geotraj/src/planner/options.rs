@@ -116,6 +116,16 @@ pub struct PlanOptions {
     /// with [`Error::SolveTimeExceeded`]. `None` (the default): no time budget (every solver
     /// still has its iteration caps). The command line's default is [`DEFAULT_MAX_SOLVE_TIME`].
     pub max_solve_time: Option<Duration>,
+    /// Run the pre-check of a move between two configurations before the solver
+    /// ([`crate::planner::precheck_move`]: a branch change or a singular straight tool line is
+    /// refused in about the time of one integration, with the error the solver would give).
+    /// Default `true`; `false` leaves every move to the solver alone.
+    pub precheck: bool,
+    /// Choose the metric per move (`--metric auto`, [`crate::planner::MetricChoice`]): the
+    /// metric above (or the default) where its geodesic plans; otherwise the regularized
+    /// `metric + lambda c joint` with the smallest `lambda` that keeps every joint within its
+    /// limits; otherwise the joint metric. Default `false`: the metric above only.
+    pub auto_metric: bool,
 }
 
 impl Default for PlanOptions {
@@ -133,6 +143,8 @@ impl Default for PlanOptions {
             limits: Limits::default(),
             time_optimal: TimeOptimalOptions::default(),
             max_solve_time: None,
+            precheck: true,
+            auto_metric: false,
         }
     }
 }

@@ -1,5 +1,6 @@
 //! [`Plan`]: what the planner returns.
 
+use super::auto::MetricChoice;
 use crate::error::Error;
 use crate::geodesic::{Geodesic, SolveReport};
 use crate::goal::PoseGoalPlan;
@@ -49,6 +50,8 @@ pub struct Plan {
     pub solve_time: Duration,
     /// Wall time of the sampling.
     pub sample_time: Duration,
+    /// With [`super::PlanOptions::auto_metric`]: the metric chosen for the move.
+    pub metric_choice: Option<MetricChoice>,
 }
 
 impl Plan {
