@@ -19,16 +19,83 @@
 //! ([`path_within_limits`]): the smallest passing `lambda` is taken.
 
 use crate::error::Error;
+use crate::geodesic::shooting::initial_guess::closed_form_initial_velocity;
 use crate::geodesic::singular_stop::pose_twist_weights;
 use crate::geodesic::{
-    solve_geodesic, BoundaryValueOptions, Dopri5Options, Geodesic, InitialGuess, Integrator,
-    PathState,
+    solve_geodesic, BoundaryValueOptions, Deadline, Dopri5Options, Geodesic, InitialGuess,
+    Integrator, PathState,
 };
 use crate::kinematics::chain_frames;
 use crate::metric::{JointMetric, Metric, MetricTerm, WeightedTerm};
 use crate::robot::Robot;
 use crate::time_law::TimeLaw;
 use std::fmt;
+use std::time::Duration;
+
+/// `options` with the runaway guard ([`crate::geodesic::Guards::runaway_factor`]) lowered so
+/// that an integration stops once a joint's speed along the path, run over `duration` by
+/// `time_law`, exceeds the smallest joint velocity limit of `robot`: such a path cannot be the
+/// motion [`crate::planner::PlanOptions::auto_metric`] takes (the sampled check would refuse
+/// it), and stopping there spares the integration its smallest steps near a singularity. The
+/// guard is relative to the closed-form start's `|v0|_inf` (of `metric` from `q0` to `q1`); it
+/// stays between 2 and the solver's own factor. Unchanged for the time-optimal law (whose
+/// duration adapts to the limits) and for robots without velocity limits.
+pub fn speed_guarded(
+    robot: &Robot,
+    metric: &Metric,
+    q0: &[f64],
+    q1: &[f64],
+    options: &BoundaryValueOptions,
+    time_law: TimeLaw,
+    duration: f64,
+) -> BoundaryValueOptions {
+    let slowest = robot
+        .joints()
+        .iter()
+        .filter_map(|j| j.limits.velocity)
+        .fold(f64::INFINITY, f64::min);
+    if time_law == TimeLaw::Optimal || !slowest.is_finite() {
+        return *options;
+    }
+    let v0 = closed_form_initial_velocity(robot, metric, q0, q1).map_or_else(
+        || {
+            q0.iter()
+                .zip(q1)
+                .map(|(a, b)| (b - a).abs())
+                .fold(0.0, f64::max)
+        },
+        |v| v.max_abs(),
+    );
+    let path_limit = slowest * duration / time_law.peak_speed_factor();
+    let factor = (path_limit / v0.max(1e-3)).clamp(2.0, options.guards.runaway_factor);
+    let mut guarded = *options;
+    guarded.guards.runaway_factor = factor;
+    guarded
+}
+
+/// The wall time that one solve of [`crate::planner::PlanOptions::auto_metric`] may take (the
+/// pose attempt, each step of the continuation) before the next metric is tried: a solve that
+/// grinds (Newton's iterations on a path that curves hard near a singularity) gives way to
+/// one that does not. The move's own budget ([`crate::planner::PlanOptions::max_solve_time`])
+/// still bounds the whole.
+pub const ATTEMPT_TIME: Duration = Duration::from_millis(250);
+
+/// `options` with the deadline of one attempt ([`ATTEMPT_TIME`] from now), or the move's
+/// deadline where it comes first.
+pub fn attempt_budget(options: &BoundaryValueOptions) -> BoundaryValueOptions {
+    let mut out = *options;
+    let attempt = Deadline::after(ATTEMPT_TIME);
+    out.guards.deadline = match (options.guards.deadline, attempt) {
+        (Some(a), Some(b)) => Some(if a.at <= b.at { a } else { b }),
+        (a, b) => a.or(b),
+    };
+    out
+}
+
+/// True when `options`' own deadline (the move's budget) has passed.
+pub fn move_budget_spent(options: &BoundaryValueOptions) -> bool {
+    options.guards.deadline.is_some_and(|d| d.check().is_err())
+}
 
 /// The values of `lambda` the continuation walks, largest first.
 pub const LAMBDA_LADDER: [f64; 5] = [1.0, 1e-1, 1e-2, 1e-3, 1e-4];
@@ -188,7 +255,15 @@ pub fn continuation(
     duration: f64,
 ) -> Result<Vec<(Geodesic, Metric, MetricChoice)>, Error> {
     let scale = joint_term_scale(robot, base, q0, q1);
-    let options = &coarse(options);
+    let options = &speed_guarded(
+        robot,
+        &regularized(base, robot, scale),
+        q0,
+        q1,
+        &coarse(options),
+        time_law,
+        duration,
+    );
     let mut passing = Vec::new();
     let mut start: Option<Geodesic> = None;
     for lambda in LAMBDA_LADDER {
@@ -202,9 +277,11 @@ pub fn continuation(
                 ..*options
             },
         };
-        let geodesic = match solve_geodesic(robot, &metric, q0, q1, &step) {
+        let geodesic = match solve_geodesic(robot, &metric, q0, q1, &attempt_budget(&step)) {
             Ok(g) => g,
-            Err(e @ Error::SolveTimeExceeded { .. }) => return Err(e),
+            Err(e @ Error::SolveTimeExceeded { .. }) if move_budget_spent(options) => {
+                return Err(e)
+            }
             Err(_) => break,
         };
         if !path_within_limits(robot, &geodesic, time_law, duration) {

@@ -36,8 +36,8 @@ mod precheck;
 mod summary;
 
 pub use auto::{
-    continuation, joint_term_scale, path_within_limits, refine, regularized, MetricChoice,
-    LAMBDA_LADDER,
+    attempt_budget, continuation, joint_term_scale, move_budget_spent, path_within_limits, refine,
+    regularized, speed_guarded, MetricChoice, ATTEMPT_TIME, LAMBDA_LADDER,
 };
 pub use endpoint::Endpoint;
 pub use named::NamedOptions;
@@ -227,14 +227,17 @@ impl<'a> Planner<'a> {
     /// geodesic; the last one's error when none plans.
     fn plan_auto(&self, a: &[f64], b: &[f64], bv: &BoundaryValueOptions) -> Result<Plan, Error> {
         let t0 = Instant::now();
+        let (time_law, duration) = (self.options.time_law, self.options.duration);
+        let guarded = speed_guarded(self.robot, &self.metric, a, b, bv, time_law, duration);
         let pose = self
-            .solve(a, b, bv)
+            .solve(a, b, &attempt_budget(&guarded))
             .and_then(|(g, t)| self.finish(g, self.metric.clone(), None, t));
         match pose {
             Ok(mut plan) => {
                 plan.metric_choice = Some(MetricChoice::Pose);
                 return Ok(plan);
             }
+            Err(Error::SolveTimeExceeded { .. }) if !move_budget_spent(bv) => {}
             Err(e) if !is_path_failure(&e) => return Err(e),
             Err(_) => {}
         }
@@ -385,5 +388,6 @@ fn is_path_failure(e: &Error) -> bool {
             | Error::Runaway { .. }
             | Error::LimitViolation { .. }
             | Error::RankDeficientMetric { .. }
+            | Error::StepSizeUnderflow { .. }
     )
 }
