@@ -591,14 +591,12 @@ pub enum Error {
         /// Why its geodesic failed.
         error: Box<Error>,
     },
-    /// The two ends of a pose-metric move lie on different inverse-kinematics branches: every
-    /// path of the tool pose along which the branch changes crosses the singularity between
-    /// the branches, so no non-singular pose-metric geodesic (the straight tool line) joins
-    /// them ([`crate::planner::branch_change`]).
-    #[error(
-        "{}",
-        crate::planner::describe_branch_change(start, goal, line_stop.as_deref())
-    )]
+    /// The two ends of a pose-metric move lie on different inverse-kinematics branches and
+    /// the straight tool line from the start reaches the goal pose on the start's branch, at
+    /// another configuration than the goal: a path of the tool pose along which the branch
+    /// changes crosses the singularity between the branches, so no non-singular pose-metric
+    /// geodesic joins them ([`crate::planner::branch_change`]).
+    #[error("{}", crate::planner::describe_branch_change(start, goal))]
     BranchChange {
         /// The singularity between the first differing postures (elbow, shoulder, wrist).
         kind: SingularityKind,
@@ -606,11 +604,6 @@ pub enum Error {
         start: Branch,
         /// The goal's branch.
         goal: Branch,
-        /// Where the straight tool line from the start stops at a singularity, located as the
-        /// solver locates it (an [`Error::Singularity`] with `straight_line` true: the error the
-        /// solver gives for this move); `None` when the line reaches the goal pose on the
-        /// start's branch, at another configuration than the goal.
-        line_stop: Option<Box<Error>>,
     },
 }
 

@@ -10,8 +10,10 @@
 //! ([`crate::branch`]). Two checks follow from it:
 //!
 //! 1. **Branches** ([`branch_change`]): start and goal on different branches (both clearly off
-//!    every singularity) cannot be joined by a non-singular pose-metric geodesic:
-//!    [`Error::BranchChange`].
+//!    every singularity) cannot be joined by a non-singular pose-metric geodesic. Where the
+//!    straight line from the start runs into the singularity, its located stop is the error
+//!    (as in 2 below); where it reaches the goal pose on the start's branch (at another
+//!    configuration than the goal), [`Error::BranchChange`] says so in those words.
 //! 2. **The line on a coarse grid** ([`line_is_clear`]): the closed-form inverse kinematics
 //!    of the line's poses at [`GRID_POINTS`] parameters, followed on the start's branch. Where
 //!    the lift stays well off the singularities, moves by small steps and ends at the goal,
@@ -139,9 +141,8 @@ fn differing_postures(start: &Branch, goal: &Branch) -> Vec<(SingularityKind, St
 }
 
 /// The message of [`Error::BranchChange`]: "start is elbow up, goal is elbow down: a straight
-/// tool line cannot join them without crossing the elbow singularity; ..." with where the line
-/// stops (`line_stop`, an [`Error::Singularity`]) and the remedy.
-pub fn describe_branch_change(start: &Branch, goal: &Branch, line_stop: Option<&Error>) -> String {
+/// tool line cannot join them without crossing the elbow singularity; ..." with the remedy.
+pub fn describe_branch_change(start: &Branch, goal: &Branch) -> String {
     let postures = differing_postures(start, goal);
     let join = |parts: Vec<String>| match parts.len() {
         0 => String::new(),
@@ -160,36 +161,22 @@ pub fn describe_branch_change(start: &Branch, goal: &Branch, line_stop: Option<&
     } else {
         "singularity"
     };
-    let line = match line_stop {
-        Some(Error::Singularity {
-            kind,
-            s,
-            tool_position: p,
-            ..
-        }) => format!(
-            "the straight tool line from the start stops at a {kind} singularity at path \
-             parameter s = {s:.4}, tool at ({:.4}, {:.4}, {:.4}) m",
-            p[0], p[1], p[2]
-        ),
-        _ => "the straight tool line from the start reaches the goal pose on the start's \
-              branch, at another configuration than the goal"
-            .to_string(),
-    };
     format!(
         "start is {from}, goal is {to}: a straight tool line cannot join them without crossing \
-         the {kinds} {plural} ({line}); the pose metric needs unbounded joint speed there: use \
-         the metric chosen per move (--metric auto, Python metric=\"auto\": the pose metric \
-         with the smallest joint term that crosses it within the speed limits, else the joint \
-         metric) or the joint metric (--metric joint), or a goal on the start's branch \
-         ({start})"
+         the {kinds} {plural} (the line from the start reaches the goal pose on the start's \
+         branch, {start}, not at the goal configuration); plan the move in the metric chosen \
+         per move (--metric auto, Python metric=\"auto\": the pose metric with the smallest \
+         joint term that crosses it within the speed limits, else the joint metric) or in the \
+         joint metric (--metric joint), or give a goal on the start's branch"
     )
 }
 
-/// [`Error::BranchChange`] when `q0` and `q1` (both clearly off every singularity) lie on
-/// different branches of `arm`; `None` when they share one or a branch is undecided. Where the
-/// coarse lift of the line ([`lift_line`]) does not reach the goal pose cleanly, the line is
-/// integrated as the solver integrates it to locate its stop
-/// ([`Error::BranchChange::line_stop`]).
+/// The error of a move from `q0` to `q1` whose ends, both clearly off every singularity, lie
+/// on different branches of `arm`; `None` when they share one or a branch is undecided. Where
+/// the coarse lift of the line ([`lift_line`]) reaches the goal pose cleanly, the line cannot
+/// end at `q1`: [`Error::BranchChange`]. Otherwise the line is integrated as the solver
+/// integrates it: where it stops at a singularity, that stop ([`straight_line_stop`], the
+/// solver's own error for the move); where it does not, [`Error::BranchChange`].
 pub fn branch_change(
     arm: &SphericalWristArm,
     robot: &Robot,
@@ -201,16 +188,11 @@ pub fn branch_change(
     let start = configuration_branch(arm, robot, q0)?;
     let goal = configuration_branch(arm, robot, q1)?;
     let kind = differing_postures(&start, &goal).first()?.0;
-    let line_stop = match lift_line(arm, robot, q0, q1) {
+    let stop = match lift_line(arm, robot, q0, q1) {
         Some(_) => None,
-        None => straight_line_stop(robot, metric, q0, q1, options).map(Box::new),
+        None => straight_line_stop(robot, metric, q0, q1, options),
     };
-    Some(Error::BranchChange {
-        kind,
-        start,
-        goal,
-        line_stop,
-    })
+    Some(stop.unwrap_or(Error::BranchChange { kind, start, goal }))
 }
 
 /// The pose of the straight tool line at `s`: position `p0 + s (p1 - p0)`, rotation
