@@ -97,6 +97,7 @@ impl PlanData {
         report.set_item("samples", s.samples)?;
         report.set_item("metric", &self.metric)?;
         report.set_item("limit_violation", &self.limit_violation)?;
+        report.set_item("metric_choice", s.metric_choice.map(|c| c.to_string()))?;
         Ok(Plan {
             t: array1(py, self.t).unbind(),
             q: array2(py, m, n, self.q).unbind(),

@@ -46,6 +46,10 @@ The --metric grammar:
   A weight multiplies its term's squared length, so it carries the units that make the terms
   comparable (1/J for a kinetic term beside a pose term).
   Examples: pose, kinetic, pose+joint, pose+0.01*joint, pose+1e-3*kinetic.
+  auto (plan only) is not a metric but a choice per move: the default metric's geodesic
+  where it plans; else pose + lambda c joint (c scales the joint term to the move's pose
+  length) with the smallest lambda of 1, 0.1, ..., 1e-4 that keeps every joint within its
+  position and velocity limits; else the joint metric.
   Errors: an empty term, a repeated name, a weight after its name, more than one '*', and a
   weight that is not positive or rounds to 0 or infinity.";
 
@@ -218,7 +222,9 @@ enum Command {
         /// name once). Names: pose (tool pose, positions in units of --length-scale), joint
         /// (identity in joint space; default weight --lambda), kinetic (kinetic energy
         /// qd^T M(q) qd; needs every moving link's inertial). E.g. pose, kinetic, pose+joint,
-        /// pose+0.01*joint, pose+1e-3*kinetic [default: pose for robots with up to 6 joints,
+        /// pose+0.01*joint, pose+1e-3*kinetic; or auto: the pose geodesic where it exists,
+        /// else pose + lambda*joint with the smallest lambda within the joint limits, else
+        /// joint (the summary says which) [default: pose for robots with up to 6 joints,
         /// pose+joint for more, where the pose metric alone is singular; see
         /// docs/redundancy.md].
         #[arg(long, allow_hyphen_values = true)]
@@ -565,12 +571,18 @@ fn run(cli: Cli) -> Result<(), CliError> {
             if rk4_steps == 0 {
                 return Err(CliError::argument("--rk4-steps", "must be at least 1"));
             }
+            let auto_metric = metric
+                .as_deref()
+                .is_some_and(geotraj::metric::is_auto_metric);
             let metric = match metric {
-                Some(text) => planning::metric_named(&text, robot.dof(), length_scale, lambda)?,
-                None => pose_metric_for(&robot, length_scale, lambda),
+                Some(text) if !auto_metric => {
+                    planning::metric_named(&text, robot.dof(), length_scale, lambda)?
+                }
+                _ => pose_metric_for(&robot, length_scale, lambda),
             };
             let options = PlanOptions {
                 metric: Some(metric),
+                auto_metric,
                 duration,
                 rate,
                 time_law,

@@ -193,6 +193,10 @@ fn success_line(robot: &Robot, plan: &Plan, samples: Option<&Path>) -> Map<Strin
     line.insert("solve_time_s".into(), json!(s.solve_time));
     line.insert("samples".into(), json!(s.samples));
     line.insert("goal".into(), json!(plan.goal().to_vec()));
+    if let Some(choice) = &s.metric_choice {
+        line.insert("metric_choice".into(), json!(choice.to_string()));
+        line.insert("metric".into(), json!(plan.metric.to_string()));
+    }
     if let Some(e) = &plan.limit_violation {
         line.insert("limit_violation".into(), json!(e.to_string()));
     }

@@ -69,6 +69,14 @@ pub fn run(
             time_law: time_law.to_string(),
             optimal: plan.profile.as_ref().map(|p| (p, planner.limits())),
         });
+    let summary = match &plan.metric_choice {
+        Some(choice) => format!(
+            "{summary}metric choice       auto: {choice}; the tool leaves the straight line by \
+             at most {:.3e} m\n",
+            geotraj::trajectory::cartesian_deviation(&plan.trajectory).line_distance
+        ),
+        None => summary,
+    };
     if let Some(path) = report {
         crate::report::write_plan_report(path, planner, &plan, &summary)?;
     }

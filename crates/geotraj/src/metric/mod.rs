@@ -14,7 +14,7 @@ pub use joint::JointMetric;
 pub use pose::{PoseMetric, MAX_LENGTH_SCALE, MIN_LENGTH_SCALE};
 pub(crate) use residual::geodesic_residual_pair;
 pub use residual::{geodesic_residual, ResidualGeometry};
-pub use spec::{parse_metric, MetricSpecError};
+pub use spec::{is_auto_metric, parse_metric, MetricSpecError, AUTO_METRIC};
 
 use crate::dynamics::{
     add_composite_rigid_body, newton_euler_in_link_frames, recursive_newton_euler_derivative,

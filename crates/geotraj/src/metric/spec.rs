@@ -148,6 +148,16 @@ pub enum MetricSpecError {
     },
 }
 
+/// The metric text that asks the planner to choose the metric per move
+/// ([`crate::planner::PlanOptions::auto_metric`]): not a metric itself, so [`parse_metric`]
+/// does not accept it; [`is_auto_metric`] recognises it.
+pub const AUTO_METRIC: &str = "auto";
+
+/// True when `text` (spaces around it ignored) is [`AUTO_METRIC`].
+pub fn is_auto_metric(text: &str) -> bool {
+    text.trim() == AUTO_METRIC
+}
+
 /// The metric of `text` for an `n`-joint robot: `pose` with length scale `length_scale` (m),
 /// `joint` (identity) with default weight `lambda`, `kinetic`.
 pub fn parse_metric(

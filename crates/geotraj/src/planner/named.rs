@@ -8,7 +8,7 @@ use super::options::{
 use crate::error::Error;
 use crate::geodesic::Integrator;
 use crate::limits::{LimitKind, Limits};
-use crate::metric::parse_metric;
+use crate::metric::{is_auto_metric, parse_metric};
 use crate::planner::pose_metric_for;
 use crate::robot::Robot;
 use serde::Deserialize;
@@ -22,8 +22,9 @@ pub struct NamedOptions {
     pub duration: f64,
     /// Sample rate (Hz). Default 1000.
     pub rate: f64,
-    /// The metric's text ([`parse_metric`]); `None`: the robot's default
-    /// ([`pose_metric_for`] with `length_scale` and `lambda`).
+    /// The metric's text ([`parse_metric`]), or `"auto"` for the metric chosen per move
+    /// ([`crate::planner::PlanOptions::auto_metric`] from the robot's default); `None`: the
+    /// robot's default ([`pose_metric_for`] with `length_scale` and `lambda`).
     pub metric: Option<String>,
     /// `uniform`, `quintic`, `septic` or `optimal`. Default `uniform`.
     pub time_law: String,
@@ -135,9 +136,12 @@ impl NamedOptions {
                     value: self.max_solve_time,
                 }
             })?;
+        let auto_metric = self.metric.as_deref().is_some_and(is_auto_metric);
         let metric = match &self.metric {
-            Some(text) => parse_metric(text, robot.dof(), self.length_scale, self.lambda)?,
-            None => pose_metric_for(robot, self.length_scale, self.lambda),
+            Some(text) if !auto_metric => {
+                parse_metric(text, robot.dof(), self.length_scale, self.lambda)?
+            }
+            _ => pose_metric_for(robot, self.length_scale, self.lambda),
         };
         let options = PlanOptions {
             metric: Some(metric),
@@ -163,6 +167,7 @@ impl NamedOptions {
             },
             max_solve_time: Some(max_solve_time),
             limits: self.limits(robot.dof())?,
+            auto_metric,
             ..Default::default()
         };
         options.validate()?;

@@ -1,5 +1,6 @@
 //! [`PlanSummary`]: the figures of a planned move that the command line's summary prints.
 
+use super::auto::MetricChoice;
 use super::plan::Plan;
 use crate::geodesic::{joint_line_length, path_length, SolvedBy};
 use crate::robot::Robot;
@@ -46,6 +47,9 @@ pub struct PlanSummary {
     pub sample_time: f64,
     /// Number of samples.
     pub samples: usize,
+    /// With [`super::PlanOptions::auto_metric`]: the metric chosen (the tool's distance from
+    /// the line is [`PlanSummary::line_distance`]).
+    pub metric_choice: Option<MetricChoice>,
 }
 
 impl PlanSummary {
@@ -88,6 +92,7 @@ impl PlanSummary {
             solve_time: plan.solve_time.as_secs_f64(),
             sample_time: plan.sample_time.as_secs_f64(),
             samples: trajectory.samples.len(),
+            metric_choice: plan.metric_choice,
         }
     }
 }
