@@ -55,7 +55,8 @@ class Plan:
     def report(self) -> dict[str, float | int | str | None]:
         """length, speed_spread, joint_line_length, endpoint_error, line_deviation,
         line_tracking, orientation_error, peak_speed, peak_acceleration, peak_jerk, solved_by,
-        iterations, steps, evaluations, residual, solve_time_s, sample_time_s, samples, metric, limit_violation."""
+        iterations, steps, evaluations, residual, solve_time_s, sample_time_s, samples, metric, limit_violation,
+        metric_choice (with metric="auto": the metric taken for the move, else None)."""
     def __len__(self) -> int:
         """The number of samples."""
 

@@ -207,7 +207,7 @@ impl Plan {
     /// The summary: length, speed_spread, joint_line_length, endpoint_error, line_deviation,
     /// line_tracking, orientation_error, peak_speed, peak_acceleration, peak_jerk, solved_by,
     /// iterations, steps, evaluations, residual, solve_time_s, sample_time_s, samples, metric, limit_violation
-    /// (the message, or None).
+    /// (the message, or None), metric_choice (with metric="auto": the metric taken, else None).
     #[getter]
     fn report(&self, py: Python<'_>) -> Py<PyDict> {
         self.report.clone_ref(py)

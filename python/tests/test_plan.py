@@ -155,3 +155,20 @@ def test_optimal_time_law_under_joint_limits(rs06l):
 def test_a_limit_list_of_the_wrong_length_is_an_error(rs06l):
     with pytest.raises(geotraj.Error, match="velocity"):
         rs06l.plan(PAPER_START, PAPER_GOAL, time_law="optimal", max_velocity=[1.0, 2.0])
+
+
+def test_metric_auto_plans_a_move_the_pose_metric_cannot_and_says_which_it_took(rs06l):
+    # Joint 5 from -0.4 to +0.4 rad: the wrist branch flips, so the straight tool line meets
+    # the wrist singularity and the pose metric fails.
+    q0 = [0.2, -0.4, -2.2, 0.3, -0.4, 0.2]
+    q1 = [0.3, -0.3, -2.1, 0.2, 0.4, 0.1]
+    with pytest.raises(geotraj.Error, match="wrist singularity"):
+        rs06l.plan(q0, q1, duration=5.0, rate=50.0, metric="pose")
+    plan = rs06l.plan(q0, q1, duration=5.0, rate=50.0, metric="auto")
+    assert np.max(np.abs(plan.q[-1] - np.array(q1))) < 1e-8
+    assert plan.report["metric_choice"].startswith("pose + ")
+    assert plan.report["line_deviation"] > 0.0
+    # Where the pose geodesic exists, auto takes it: the paper's move, on the line.
+    paper = rs06l.plan(PAPER_START, PAPER_GOAL, duration=5.0, rate=100.0, metric="auto")
+    assert paper.report["metric_choice"].startswith("pose (")
+    assert paper.report["line_deviation"] < 1e-9
