@@ -30,7 +30,11 @@ fn kind(e: &Error) -> String {
             if *straight_line { "line" } else { "Newton" }
         ),
         Error::BranchChange { kind, .. } => format!("branch change ({kind})"),
-        other => format!("{other:?}").split([' ', '{', '(']).next().unwrap_or("").to_string(),
+        other => format!("{other:?}")
+            .split([' ', '{', '('])
+            .next()
+            .unwrap_or("")
+            .to_string(),
     }
 }
 
@@ -62,8 +66,14 @@ fn main() {
     let with = Planner::new(&robot, options("pose", true));
     let without = Planner::new(&robot, options("pose", false));
     let others = [
-        ("pose+joint", Planner::new(&robot, options("pose+joint", true))),
-        ("pose+1*joint", Planner::new(&robot, options("pose+1*joint", true))),
+        (
+            "pose+joint",
+            Planner::new(&robot, options("pose+joint", true)),
+        ),
+        (
+            "pose+1*joint",
+            Planner::new(&robot, options("pose+1*joint", true)),
+        ),
         ("joint", Planner::new(&robot, options("joint", true))),
         ("auto", Planner::new(&robot, options("auto", true))),
     ];
@@ -85,7 +95,12 @@ fn main() {
             ta.as_secs_f64() * 1e3,
             tb.as_secs_f64() * 1e3
         );
-        let length: f64 = q0.iter().zip(q1).map(|(x, y)| (y - x) * (y - x)).sum::<f64>().sqrt();
+        let length: f64 = q0
+            .iter()
+            .zip(q1)
+            .map(|(x, y)| (y - x) * (y - x))
+            .sum::<f64>()
+            .sqrt();
         match &a {
             Ok(_) => succeeding.push((length, i)),
             Err(e) => {
@@ -108,7 +123,10 @@ fn main() {
         println!("  {n:>3}  {k}");
     }
     for (name, _) in &others {
-        println!("{name}: {} of 40 planned", planned.get(name).copied().unwrap_or(0));
+        println!(
+            "{name}: {} of 40 planned",
+            planned.get(name).copied().unwrap_or(0)
+        );
     }
     // Each failure beside the success of the nearest length, alternating repetitions.
     println!("\nfailing move (with / without pre-check) beside the success of the nearest length:");

@@ -218,7 +218,7 @@ pub fn regularized(base: &Metric, robot: &Robot, weight: f64) -> Metric {
 
 /// True when `geodesic`, run over `duration` by `time_law`, keeps every joint within its
 /// position limits and (except for the time-optimal law, which meets them by construction)
-/// its velocity limits, checked at [`LIMIT_CHECK_POINTS`] path parameters with the law's peak
+/// its velocity limits, checked at 129 path parameters with the law's peak
 /// `ds/dt` ([`TimeLaw::peak_speed_factor`]` / T`): a bound on the sampled speeds.
 pub fn path_within_limits(
     robot: &Robot,
