@@ -251,6 +251,10 @@ enum Command {
         /// Report joint-limit violations along the path as warnings instead of errors.
         #[arg(long)]
         allow_limit_violations: bool,
+        /// Leave every move to the solver: no pre-check of the two configurations' branches
+        /// and of the straight tool line (see docs/redundancy.md, "The pre-check").
+        #[arg(long)]
+        no_precheck: bool,
         #[command(flatten)]
         budget: BudgetArgs,
         /// Also write a self-contained HTML report: the arm moving in 3D, charts, summary.
@@ -539,6 +543,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             limits,
             out,
             allow_limit_violations,
+            no_precheck,
             budget,
             report,
         } => {
@@ -601,6 +606,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 },
                 limits,
                 max_solve_time: Some(max_solve_time),
+                precheck: !no_precheck,
                 ..Default::default()
             };
             let planner = Planner::new(&robot, options);
