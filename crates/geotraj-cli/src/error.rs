@@ -155,8 +155,9 @@ fn singularity_message(error: &geotraj::Error, t: f64) -> String {
     let hint = if *regularized {
         "raise --lambda to bound the joint speed more tightly"
     } else {
-        "the pose metric needs unbounded joint speed there: use --metric pose+joint \
-         (joint-term weight --lambda)"
+        "the pose metric needs unbounded joint speed there: use --metric auto (the least \
+         regularization pose+lambda*joint within the velocity limits, else the joint geodesic) \
+         or --metric joint"
     };
     format!(
         "{path} comes within {} of a {kind} singularity at t = {t:.3} s (path parameter \

@@ -46,6 +46,10 @@ The --metric grammar:
   A weight multiplies its term's squared length, so it carries the units that make the terms
   comparable (1/J for a kinetic term beside a pose term).
   Examples: pose, kinetic, pose+joint, pose+0.01*joint, pose+1e-3*kinetic.
+  auto (plan only) is not a metric but a choice per move: the default metric's geodesic
+  where it plans; else pose + lambda c joint (c scales the joint term to the move's pose
+  length) with the smallest lambda of 1, 0.1, ..., 1e-4 that keeps every joint within its
+  position and velocity limits; else the joint metric.
   Errors: an empty term, a repeated name, a weight after its name, more than one '*', and a
   weight that is not positive or rounds to 0 or infinity.";
 
@@ -220,7 +224,9 @@ enum Command {
         /// name once). Names: pose (tool pose, positions in units of --length-scale), joint
         /// (identity in joint space; default weight --lambda), kinetic (kinetic energy
         /// qd^T M(q) qd; needs every moving link's inertial). E.g. pose, kinetic, pose+joint,
-        /// pose+0.01*joint, pose+1e-3*kinetic [default: pose for robots with up to 6 joints,
+        /// pose+0.01*joint, pose+1e-3*kinetic; or auto: the pose geodesic where it exists,
+        /// else pose + lambda*joint with the smallest lambda within the joint limits, else
+        /// joint (the summary says which) [default: pose for robots with up to 6 joints,
         /// pose+joint for more, where the pose metric alone is singular; see
         /// docs/redundancy.md].
         #[arg(long, allow_hyphen_values = true)]
@@ -247,6 +253,10 @@ enum Command {
         /// Report joint-limit violations along the path as warnings instead of errors.
         #[arg(long)]
         allow_limit_violations: bool,
+        /// Leave every move to the solver: no pre-check of the two configurations' branches
+        /// and of the straight tool line (see docs/redundancy.md, "The pre-check").
+        #[arg(long)]
+        no_precheck: bool,
         #[command(flatten)]
         budget: BudgetArgs,
         /// Also write a self-contained HTML report: the arm moving in 3D, charts, summary.
@@ -535,6 +545,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             limits,
             out,
             allow_limit_violations,
+            no_precheck,
             budget,
             report,
         } => {
@@ -567,12 +578,18 @@ fn run(cli: Cli) -> Result<(), CliError> {
             if rk4_steps == 0 {
                 return Err(CliError::argument("--rk4-steps", "must be at least 1"));
             }
+            let auto_metric = metric
+                .as_deref()
+                .is_some_and(geotraj::metric::is_auto_metric);
             let metric = match metric {
-                Some(text) => planning::metric_named(&text, robot.dof(), length_scale, lambda)?,
-                None => pose_metric_for(&robot, length_scale, lambda),
+                Some(text) if !auto_metric => {
+                    planning::metric_named(&text, robot.dof(), length_scale, lambda)?
+                }
+                _ => pose_metric_for(&robot, length_scale, lambda),
             };
             let options = PlanOptions {
                 metric: Some(metric),
+                auto_metric,
                 duration,
                 rate,
                 time_law,
@@ -591,6 +608,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 },
                 limits,
                 max_solve_time: Some(max_solve_time),
+                precheck: !no_precheck,
                 ..Default::default()
             };
             let planner = Planner::new(&robot, options);

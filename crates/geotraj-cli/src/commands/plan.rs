@@ -112,6 +112,8 @@ fn run_in_memory(
             time_law: time_law.to_string(),
             optimal,
         });
+    let deviation = geotraj::trajectory::cartesian_deviation(&plan.trajectory).line_distance;
+    let summary = summary + &metric_choice_line(plan.metric_choice.as_ref(), deviation);
     if let Some(path) = report {
         crate::report::write_plan_report(path, planner, &plan, &summary)?;
     }
@@ -246,18 +248,20 @@ fn run_streamed(
     let mut tracker = SampleStatsTracker::new(robot, &first, &last, false);
     let mut warning = None;
     let summary_of = |tracker: SampleStatsTracker, sample_time| {
+        let samples = tracker.finish(options.duration);
         branch_text(planner, path.branches.as_ref())
             + &plan_summary(&PlanFacts {
                 robot,
                 metric: &path.metric,
                 integrator: describe_integrator(&options.integrator),
                 geodesic: &path.geodesic,
-                samples: &tracker.finish(options.duration),
+                samples: &samples,
                 solve_time: path.solve_time,
                 sample_time,
                 time_law: time_law.to_string(),
                 optimal: None,
             })
+            + &metric_choice_line(path.metric_choice.as_ref(), samples.deviation.line_distance)
     };
     let warning_lines = |w: &Option<geotraj::Error>| {
         w.iter()
@@ -304,5 +308,20 @@ fn run_streamed(
                 warnings: Vec::new(),
             })
         }
+    }
+}
+
+/// The summary's line for a metric chosen per move (`--metric auto`): which metric, and how far
+/// the tool leaves the straight line between its end poses; nothing otherwise.
+fn metric_choice_line(
+    choice: Option<&geotraj::planner::MetricChoice>,
+    line_distance: f64,
+) -> String {
+    match choice {
+        Some(choice) => format!(
+            "metric choice       auto: {choice}; the tool leaves the straight line by at most \
+             {line_distance:.3e} m\n"
+        ),
+        None => String::new(),
     }
 }

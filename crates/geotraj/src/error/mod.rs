@@ -599,6 +599,20 @@ pub enum Error {
         /// Why its geodesic failed.
         error: Box<Error>,
     },
+    /// The two ends of a pose-metric move lie on different inverse-kinematics branches and
+    /// the straight tool line from the start reaches the goal pose on the start's branch, at
+    /// another configuration than the goal: a path of the tool pose along which the branch
+    /// changes crosses the singularity between the branches, so no non-singular pose-metric
+    /// geodesic joins them ([`crate::planner::branch_change`]).
+    #[error("{}", crate::planner::describe_branch_change(start, goal))]
+    BranchChange {
+        /// The singularity between the first differing postures (elbow, shoulder, wrist).
+        kind: SingularityKind,
+        /// The start's branch.
+        start: Branch,
+        /// The goal's branch.
+        goal: Branch,
+    },
 }
 
 /// Why inverse kinematics along a Cartesian line stopped.

@@ -27,12 +27,18 @@
 //!   ([`crate::time_optimal::time_optimal_trajectory`]);
 //! - the joint position and velocity limits along every sample ([`LimitPolicy`]).
 
+mod auto;
 mod endpoint;
 mod named;
 mod options;
 mod plan;
+mod precheck;
 mod summary;
 
+pub use auto::{
+    attempt_budget, continuation, joint_term_scale, move_budget_spent, path_within_limits, refine,
+    regularized, speed_guarded, MetricChoice, ATTEMPT_TIME, LAMBDA_LADDER,
+};
 pub use endpoint::Endpoint;
 pub use named::NamedOptions;
 pub use options::{
@@ -40,6 +46,10 @@ pub use options::{
     DEFAULT_LENGTH_SCALE, DEFAULT_MAX_SOLVE_TIME,
 };
 pub use plan::{BranchChoice, Plan, PlannedPath};
+pub use precheck::{
+    branch_change, configuration_branch, describe_branch_change, lift_line, line_is_clear,
+    precheck_move, straight_line_stop, BRANCH_MARGIN, GRID_POINTS,
+};
 pub use summary::PlanSummary;
 
 use crate::error::Error;
@@ -113,8 +123,13 @@ impl<'a> Planner<'a> {
         if self.options.time_law == TimeLaw::Optimal {
             crate::time_optimal::check_limits_for_time_optimal(self.robot, &self.limits())?;
         }
+        if self.options.auto_metric {
+            return self.plan_auto_ends(from.into(), to.into());
+        }
         let path = self.solve_path(from.into(), to.into())?;
-        self.finish(path.geodesic, path.metric, path.branches, path.solve_time)
+        let mut plan = self.finish(path.geodesic, path.metric, path.branches, path.solve_time)?;
+        plan.metric_choice = path.metric_choice;
+        Ok(plan)
     }
 
     /// Solves the move from `from` to `to` without sampling it: the geodesic and how it was
@@ -133,7 +148,31 @@ impl<'a> Planner<'a> {
         to: impl Into<Endpoint>,
     ) -> Result<PlannedPath, Error> {
         self.options.validate_streamed()?;
+        if self.options.auto_metric {
+            return self.plan_path_auto(from.into(), to.into());
+        }
         self.solve_path(from.into(), to.into())
+    }
+
+    /// [`Planner::plan_path`] with [`PlanOptions::auto_metric`]. The choice checks each
+    /// candidate's samples against the limits in memory: at the requested rate where its
+    /// samples fit [`crate::trajectory::MAX_SAMPLES`], otherwise at the highest rate that
+    /// fits. The caller's check of every streamed sample ([`Planner::check_sample`]) then
+    /// covers the samples between.
+    fn plan_path_auto(&self, from: Endpoint, to: Endpoint) -> Result<PlannedPath, Error> {
+        let mut options = self.options.clone();
+        let most = (crate::trajectory::MAX_SAMPLES - 1) as f64;
+        if options.duration * options.rate > most {
+            options.rate = most / options.duration;
+        }
+        let plan = Planner::new(self.robot, options).plan(from, to)?;
+        Ok(PlannedPath {
+            geodesic: plan.geodesic,
+            metric: plan.metric,
+            branches: plan.branches,
+            solve_time: plan.solve_time,
+            metric_choice: plan.metric_choice,
+        })
     }
 
     /// The samples of `path` at the options' rate and time law, one at a time
@@ -174,6 +213,7 @@ impl<'a> Planner<'a> {
                     metric: self.metric.clone(),
                     branches: None,
                     solve_time,
+                    metric_choice: None,
                 })
             }
             (Endpoint::Joints(a), Endpoint::Pose(pose)) => {
@@ -185,6 +225,7 @@ impl<'a> Planner<'a> {
                     metric: selection.chosen_metric().clone(),
                     branches: Some(BranchChoice::Goal(selection)),
                     solve_time,
+                    metric_choice: None,
                 })
             }
             (Endpoint::Pose(pose), Endpoint::Joints(b)) => {
@@ -201,7 +242,48 @@ impl<'a> Planner<'a> {
                     metric,
                     branches: Some(BranchChoice::Start(selection)),
                     solve_time,
+                    metric_choice: None,
                 })
+            }
+            (Endpoint::Pose(_), Endpoint::Pose(_)) => Err(Error::PoseAtBothEnds),
+        }
+    }
+
+    /// [`Planner::plan`] with [`PlanOptions::auto_metric`]: the metric is chosen per move,
+    /// and each candidate is sampled and checked against the limits before it is taken.
+    fn plan_auto_ends(&self, from: Endpoint, to: Endpoint) -> Result<Plan, Error> {
+        let mut bv = self.options.boundary_value();
+        bv.guards.deadline = self.options.max_solve_time.and_then(Deadline::after);
+        match (from, to) {
+            (Endpoint::Joints(a), Endpoint::Joints(b)) => self.plan_auto(&a, &b, &bv),
+            (Endpoint::Joints(a), Endpoint::Pose(pose)) => {
+                let t0 = Instant::now();
+                let (selection, choice) = self.select_branch_auto("start", &a, &pose, &bv)?;
+                let solve_time = t0.elapsed();
+                let mut plan = self.finish(
+                    selection.geodesic().clone(),
+                    selection.chosen_metric().clone(),
+                    Some(BranchChoice::Goal(selection)),
+                    solve_time,
+                )?;
+                plan.metric_choice = Some(choice);
+                Ok(plan)
+            }
+            (Endpoint::Pose(pose), Endpoint::Joints(b)) => {
+                let t0 = Instant::now();
+                let (selection, choice) = self.select_branch_auto("goal", &b, &pose, &bv)?;
+                let start = selection.goal().to_vec();
+                let metric = selection.chosen_metric().clone();
+                let geodesic = solve_geodesic(self.robot, &metric, &start, &b, &bv)?;
+                let solve_time = t0.elapsed();
+                let mut plan = self.finish(
+                    geodesic,
+                    metric,
+                    Some(BranchChoice::Start(selection)),
+                    solve_time,
+                )?;
+                plan.metric_choice = Some(choice);
+                Ok(plan)
             }
             (Endpoint::Pose(_), Endpoint::Pose(_)) => Err(Error::PoseAtBothEnds),
         }
@@ -217,6 +299,9 @@ impl<'a> Planner<'a> {
         let q0 = self.robot.check_configuration("start", q0)?;
         let q1 = self.robot.check_configuration("goal", q1)?;
         let t0 = Instant::now();
+        if self.options.precheck {
+            precheck_move(self.robot, &self.metric, &q0, &q1, bv)?;
+        }
         let geodesic = solve_geodesic(self.robot, &self.metric, &q0, &q1, bv)?;
         Ok((geodesic, t0.elapsed()))
     }
@@ -240,6 +325,98 @@ impl<'a> Planner<'a> {
             ..Default::default()
         };
         solve_to_pose(self.robot, &self.metric, q, pose, &options)
+    }
+
+    /// A move between two configurations in the metric chosen for it
+    /// ([`PlanOptions::auto_metric`]; the `auto` module's docs): the pose geodesic, else the
+    /// continuation's smallest regularization that plans within the limits, else the joint
+    /// geodesic; the last one's error when none plans.
+    fn plan_auto(&self, a: &[f64], b: &[f64], bv: &BoundaryValueOptions) -> Result<Plan, Error> {
+        let t0 = Instant::now();
+        let (time_law, duration) = (self.options.time_law, self.options.duration);
+        let guarded = speed_guarded(self.robot, &self.metric, a, b, bv, time_law, duration);
+        let pose = self
+            .solve(a, b, &attempt_budget(&guarded))
+            .and_then(|(g, t)| self.finish(g, self.metric.clone(), None, t));
+        match pose {
+            Ok(mut plan) => {
+                plan.metric_choice = Some(MetricChoice::Pose);
+                return Ok(plan);
+            }
+            Err(Error::SolveTimeExceeded { .. }) if !move_budget_spent(bv) => {}
+            Err(e) if !is_path_failure(&e) => return Err(e),
+            Err(_) => {}
+        }
+        let q0 = self.robot.check_configuration("start", a)?;
+        let q1 = self.robot.check_configuration("goal", b)?;
+        let passing = continuation(
+            self.robot,
+            &self.metric,
+            &q0,
+            &q1,
+            bv,
+            self.options.time_law,
+            self.options.duration,
+        )?;
+        for (coarse, metric, choice) in passing.into_iter().rev() {
+            let geodesic = match refine(self.robot, &metric, &q0, &q1, &coarse, bv) {
+                Ok(g) => g,
+                Err(e @ Error::SolveTimeExceeded { .. }) => return Err(e),
+                Err(_) => continue,
+            };
+            match self.finish(geodesic, metric, None, t0.elapsed()) {
+                Ok(mut plan) => {
+                    plan.metric_choice = Some(choice);
+                    return Ok(plan);
+                }
+                Err(e) if is_path_failure(&e) => {}
+                Err(e) => return Err(e),
+            }
+        }
+        let joint = Metric::joint(self.robot.dof());
+        let geodesic = solve_geodesic(self.robot, &joint, &q0, &q1, bv)?;
+        let mut plan = self.finish(geodesic, joint, None, t0.elapsed())?;
+        plan.metric_choice = Some(MetricChoice::Joint);
+        Ok(plan)
+    }
+
+    /// The branch of a pose end in the metric chosen for it: the planner's metric (with the
+    /// pose end's regularized retry), else the joint metric.
+    fn select_branch_auto(
+        &self,
+        what: &str,
+        q: &[f64],
+        pose: &IsometryMatrix3<f64>,
+        bv: &BoundaryValueOptions,
+    ) -> Result<(PoseGoalPlan, MetricChoice), Error> {
+        match self.select_branch(what, q, pose, bv) {
+            Ok(selection) => {
+                let choice = if *selection.chosen_metric() == self.metric {
+                    MetricChoice::Pose
+                } else {
+                    let lambda = self.options.pose_end.regularization.unwrap_or(0.0);
+                    MetricChoice::Regularized {
+                        lambda,
+                        joint_weight: lambda,
+                    }
+                };
+                Ok((selection, choice))
+            }
+            Err(e) if is_path_failure(&e) || matches!(e, Error::NoBranchReached { .. }) => {
+                let p = &self.options.pose_end;
+                let options = GoalOptions {
+                    boundary_value: *bv,
+                    regularization: None,
+                    all_branches: p.all_branches,
+                    allow_singular_goal: p.allow_singular_goal,
+                    ..Default::default()
+                };
+                let joint = Metric::joint(self.robot.dof());
+                let selection = solve_to_pose(self.robot, &joint, q, pose, &options)?;
+                Ok((selection, MetricChoice::Joint))
+            }
+            Err(e) => Err(e),
+        }
     }
 
     /// The limits of the time-optimal law: the options' over the robot's.
@@ -296,6 +473,27 @@ impl<'a> Planner<'a> {
             profile,
             solve_time,
             sample_time,
+            metric_choice: None,
         })
     }
+}
+
+/// True for the errors of a move whose path the metric cannot give (a singularity, a branch
+/// change, non-convergence, a joint limit crossed on the way), after which
+/// [`PlanOptions::auto_metric`] tries the next metric; false for invalid input and a used-up
+/// work budget.
+fn is_path_failure(e: &Error) -> bool {
+    matches!(
+        e,
+        Error::Singularity { .. }
+            | Error::BranchChange { .. }
+            | Error::NoConvergence { .. }
+            | Error::Unsolved { .. }
+            | Error::CollocationNoConvergence { .. }
+            | Error::SingularMetric { .. }
+            | Error::Runaway { .. }
+            | Error::LimitViolation { .. }
+            | Error::RankDeficientMetric { .. }
+            | Error::StepSizeUnderflow { .. }
+    )
 }

@@ -1,5 +1,6 @@
 //! [`Plan`]: what the planner returns.
 
+use super::auto::MetricChoice;
 use crate::error::Error;
 use crate::geodesic::{Geodesic, SolveReport};
 use crate::goal::PoseGoalPlan;
@@ -40,6 +41,8 @@ pub struct PlannedPath {
     pub branches: Option<BranchChoice>,
     /// Wall time of the boundary-value solve (all branches, for a pose end).
     pub solve_time: Duration,
+    /// With [`super::PlanOptions::auto_metric`]: the metric chosen for the move.
+    pub metric_choice: Option<MetricChoice>,
 }
 
 /// A planned move: the geodesic, its samples, and how it was found.
@@ -63,6 +66,8 @@ pub struct Plan {
     pub solve_time: Duration,
     /// Wall time of the sampling.
     pub sample_time: Duration,
+    /// With [`super::PlanOptions::auto_metric`]: the metric chosen for the move.
+    pub metric_choice: Option<MetricChoice>,
 }
 
 impl Plan {
