@@ -1,7 +1,9 @@
 //! `cargo bench --bench time_optimal`: the time-optimal law of the paper's move (the RS06L
 //! from Table 3 at t = 0 to Table 3 at t = 5 s, pose metric with L = 1 mm) under joint
-//! velocity and acceleration limits, on the default grid and on half and twice its size; and
-//! the same law sampled at 1 kHz and checked against every limit.
+//! velocity and acceleration limits: the default (second-order) grid, half and twice its size,
+//! and beside it the first-order grid of 2000 segments (constant path acceleration per
+//! segment) that reaches about the same accuracy; and the same law sampled at 1 kHz and
+//! checked against every limit.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions};
@@ -43,14 +45,34 @@ fn bench(c: &mut Criterion) {
         ..Limits::default()
     };
     let default = TimeOptimalOptions::default();
-    for segments in [default.segments / 2, default.segments, default.segments * 2] {
-        let options = TimeOptimalOptions {
-            segments,
+    let first_order = TimeOptimalOptions {
+        segments: 2000,
+        second_order: false,
+        ..default
+    };
+    for options in [
+        first_order,
+        TimeOptimalOptions {
+            segments: default.segments / 2,
             ..default
-        };
+        },
+        default,
+        TimeOptimalOptions {
+            segments: default.segments * 2,
+            ..default
+        },
+    ] {
+        let (segments, order) = (
+            options.segments,
+            if options.second_order {
+                "second"
+            } else {
+                "first"
+            },
+        );
         c.bench_function(
             &format!(
-                "time-optimal profile, paper move, velocity + acceleration, {segments} segments"
+                "time-optimal profile, paper move, velocity + acceleration, {order}-order grid, {segments} segments"
             ),
             |b| {
                 b.iter(|| {

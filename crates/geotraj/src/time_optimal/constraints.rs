@@ -41,41 +41,92 @@ pub(crate) struct SpeedBound {
     pub source: Source,
 }
 
-/// Every limit at one point of the path.
+/// `|a u + b x + c| <= 1 - margin` at one point: a [`Bound`] divided by its limit.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scaled {
+    pub a: f64,
+    pub b: f64,
+    pub c: f64,
+}
+
+/// Every limit at one point of the path, compactly: the bounds divided by their limits, in
+/// the order of `table` (the limits and sources, the same at every point), and the speed
+/// limits as one bound `x <= x_max` with the source of the tightest.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct PointConstraints<'a> {
-    pub bounds: &'a [Bound],
-    pub speeds: &'a [SpeedBound],
+    pub bounds: &'a [Scaled],
+    pub table: &'a [(f64, Source)],
+    /// `min (limit / k)^2` over the speed limits, without margin (infinite without one).
+    pub x_max: f64,
+    pub speed_source: Source,
 }
 
 impl PointConstraints<'_> {
     /// The largest `x` the speed limits allow, with the margin.
     pub fn x_max(&self, margin: f64) -> f64 {
-        self.speeds
-            .iter()
-            .filter(|sb| sb.k > 0.0)
-            .map(|sb| (sb.limit * (1.0 - margin) / sb.k).powi(2))
-            .fold(f64::INFINITY, f64::min)
+        (1.0 - margin) * (1.0 - margin) * self.x_max
     }
 
     /// The largest ratio of a quantity to its limit at `(u, x)`, and its source: the limit
     /// that binds there.
     pub fn binding(&self, u: f64, x: f64) -> (f64, Source) {
         let mut best = (0.0, (LimitKind::Velocity, None));
-        let sd = x.max(0.0).sqrt();
-        for sb in self.speeds {
-            let r = sb.k * sd / sb.limit;
-            if r > best.0 {
-                best = (r, sb.source);
-            }
+        if self.x_max.is_finite() {
+            best = ((x.max(0.0) / self.x_max).sqrt(), self.speed_source);
         }
-        for b in self.bounds {
-            let r = (b.a * u + b.b * x + b.c).abs() / b.limit;
+        for (b, (_, source)) in self.bounds.iter().zip(self.table) {
+            let r = (b.a * u + b.b * x + b.c).abs();
             if r > best.0 {
-                best = (r, b.source);
+                best = (r, *source);
             }
         }
         best
+    }
+}
+
+/// The constraints of every point of a path, [`PointConstraints`] one after the other.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct PathTable {
+    pub bounds: Vec<Scaled>,
+    pub table: Vec<(f64, Source)>,
+    pub speeds: Vec<(f64, Source)>,
+}
+
+impl PathTable {
+    /// Appends one point's constraints (`lists`, from [`point_constraints`]).
+    pub fn push(&mut self, lists: &ConstraintLists) {
+        if self.table.is_empty() {
+            self.table = lists.bounds.iter().map(|b| (b.limit, b.source)).collect();
+        }
+        self.bounds.extend(lists.bounds.iter().map(|b| Scaled {
+            a: b.a / b.limit,
+            b: b.b / b.limit,
+            c: b.c / b.limit,
+        }));
+        let speed = lists
+            .speeds
+            .iter()
+            .filter(|sb| sb.k > 0.0)
+            .map(|sb| ((sb.limit / sb.k).powi(2), sb.source))
+            .fold((f64::INFINITY, (LimitKind::Velocity, None)), |a, b| {
+                if b.0 < a.0 {
+                    b
+                } else {
+                    a
+                }
+            });
+        self.speeds.push(speed);
+    }
+
+    /// Point `k`.
+    pub fn point(&self, k: usize) -> PointConstraints<'_> {
+        let m = self.table.len();
+        PointConstraints {
+            bounds: &self.bounds[k * m..(k + 1) * m],
+            table: &self.table,
+            x_max: self.speeds[k].0,
+            speed_source: self.speeds[k].1,
+        }
     }
 }
 

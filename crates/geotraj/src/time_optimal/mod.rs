@@ -34,7 +34,7 @@ use crate::limits::{LimitKind, Limits};
 use crate::metric::Metric;
 use crate::robot::Robot;
 use crate::trajectory::{assemble, PathInterpolant, SamplingOptions, Trajectory};
-use constraints::{point_constraints, ConstraintLists, PointConstraints};
+use constraints::{point_constraints, ConstraintLists, PathTable, PointConstraints};
 use nalgebra::Vector3;
 
 /// How the time-optimal law is computed.
@@ -53,14 +53,19 @@ pub struct TimeOptimalOptions {
     /// still exceeds a limit, [`time_optimal_trajectory`] repeats with 10 times the margin, up
     /// to three times. Default `1e-6`.
     pub margin: f64,
+    /// Second-order grid: the path acceleration varies linearly along each segment, with a
+    /// slope from a first solve on every other grid point, instead of being constant
+    /// (docs/time-optimal.md). The duration then converges about as `1 / N^2`. Default true.
+    pub second_order: bool,
 }
 
 impl Default for TimeOptimalOptions {
     fn default() -> Self {
         TimeOptimalOptions {
-            segments: 2000,
+            segments: 400,
             gravity: Vector3::new(0.0, 0.0, -9.81),
             margin: 1e-6,
+            second_order: true,
         }
     }
 }
@@ -116,11 +121,8 @@ pub fn check_limits_for_time_optimal(robot: &Robot, limits: &Limits) -> Result<(
 struct PathConstraints {
     s: Vec<f64>,
     h: f64,
-    /// `2N + 1` points: grid point `i` at index `2i`, the midpoint of segment `i` at `2i + 1`;
-    /// `per_point` bounds and `speeds_per_point` speed bounds each.
-    lists: ConstraintLists,
-    per_point: usize,
-    speeds_per_point: usize,
+    /// `2N + 1` points: grid point `i` at index `2i`, the midpoint of segment `i` at `2i + 1`.
+    table: PathTable,
 }
 
 impl PathConstraints {
@@ -134,53 +136,160 @@ impl PathConstraints {
         let h = 1.0 / n as f64;
         let s: Vec<f64> = (0..=n).map(|i| i as f64 * h).collect();
         let mut lists = ConstraintLists::default();
+        let mut table = PathTable::default();
         for k in 0..=2 * n {
             let sk = if k == 2 * n { 1.0 } else { k as f64 * 0.5 * h };
+            lists.bounds.clear();
+            lists.speeds.clear();
             point_constraints(robot, limits, options.gravity, &path.point(sk)?, &mut lists)?;
             if k == 0 {
-                lists.bounds.reserve(2 * n * lists.bounds.len());
-                lists.speeds.reserve(2 * n * lists.speeds.len());
+                table.bounds.reserve((2 * n + 1) * lists.bounds.len());
+                table.speeds.reserve(2 * n + 1);
             }
+            table.push(&lists);
         }
-        let points = 2 * n + 1;
-        Ok(PathConstraints {
-            s,
-            h,
-            per_point: lists.bounds.len() / points,
-            speeds_per_point: lists.speeds.len() / points,
-            lists,
-        })
+        Ok(PathConstraints { s, h, table })
     }
 
     fn point(&self, k: usize) -> PointConstraints<'_> {
-        let (m, q) = (self.per_point, self.speeds_per_point);
-        PointConstraints {
-            bounds: &self.lists.bounds[k * m..(k + 1) * m],
-            speeds: &self.lists.speeds[k * q..(k + 1) * q],
-        }
+        self.table.point(k)
     }
 
-    fn segment(&self, i: usize) -> [PointConstraints<'_>; 3] {
+    /// Segment `i` of the grid with every `stride`-th point (segments of length `stride h`):
+    /// the constraints at its start, middle and end.
+    fn segment(&self, stride: usize, i: usize) -> [PointConstraints<'_>; 3] {
+        let k = 2 * stride * i;
         [
-            self.point(2 * i),
-            self.point(2 * i + 1),
-            self.point(2 * i + 2),
+            self.point(k),
+            self.point(k + stride),
+            self.point(k + 2 * stride),
         ]
     }
 
-    /// Reachability analysis with the limits tightened by `margin`.
-    fn profile(&self, robot: &Robot, margin: f64) -> Result<Profile, Error> {
+    /// The speed bounds at the start and middle of segment `i` of the `stride` grid.
+    fn x_max(&self, stride: usize, i: usize, margin: f64) -> [f64; 2] {
+        let k = 2 * stride * i;
+        [
+            self.point(k).x_max(margin),
+            self.point(k + stride).x_max(margin),
+        ]
+    }
+
+    /// Reachability analysis on the grid of every `stride`-th point with the limits
+    /// tightened by `margin` and the slopes `slope` (one per segment of that grid).
+    fn solve(
+        &self,
+        stride: usize,
+        slope: &[f64],
+        margin: f64,
+    ) -> Result<reachability::GridSolution, usize> {
+        let h = stride as f64 * self.h;
+        reachability::solve(slope.len(), h, |i, out| {
+            out.push(
+                self.segment(stride, i),
+                h,
+                margin,
+                self.x_max(stride, i, margin),
+                slope[i],
+            );
+        })
+    }
+
+    /// The limit binding on each segment of a solution on the `stride` grid.
+    fn binding(
+        &self,
+        stride: usize,
+        solution: &reachability::GridSolution,
+        slope: &[f64],
+    ) -> Vec<(LimitKind, Option<usize>)> {
+        let h = stride as f64 * self.h;
+        (0..slope.len())
+            .map(|i| {
+                let [p0, _, p1] = self.segment(stride, i);
+                let (u, x0, x1) = (solution.u[i], solution.x[i], solution.x[i + 1]);
+                let du = 0.5 * slope[i] * h;
+                let (r0, s0) = p0.binding(u - du, x0);
+                let (r1, s1) = p1.binding(u + du, x1);
+                if r0 >= r1 {
+                    s0
+                } else {
+                    s1
+                }
+            })
+            .collect()
+    }
+
+    /// The slopes `du/ds` for the segments of this grid from a solve on the grid of every
+    /// other point: on each run of that grid's segments with the same binding limit, the
+    /// central difference of its `u` (one-sided at the ends of a run); 0 on runs of one
+    /// segment and where the coarse solve fails.
+    fn slopes(&self, margin: f64) -> Vec<f64> {
         let n = self.s.len() - 1;
-        let x_max = |i: usize| {
-            [
-                self.point(2 * i).x_max(margin),
-                self.point(2 * i + 1).x_max(margin),
-            ]
+        let mut slope = vec![0.0; n];
+        if n < 8 || n % 2 != 0 {
+            return slope;
+        }
+        let nc = n / 2;
+        let Ok(coarse) = self.solve(2, &vec![0.0; nc], margin) else {
+            return slope;
         };
-        let stage = |i: usize, out: &mut reachability::Stages| {
-            out.push(self.segment(i), self.h, margin, x_max(i));
+        let binding = self.binding(2, &coarse, &vec![0.0; nc]);
+        let hc = 2.0 * self.h;
+        for k in 0..nc {
+            let same = |j: Option<usize>| j.is_some_and(|j| j < nc && binding[j] == binding[k]);
+            let sigma = match (same(k.checked_sub(1)), same(Some(k + 1))) {
+                (true, true) => (coarse.u[k + 1] - coarse.u[k - 1]) / (2.0 * hc),
+                (true, false) => (coarse.u[k] - coarse.u[k - 1]) / hc,
+                (false, true) => (coarse.u[k + 1] - coarse.u[k]) / hc,
+                (false, false) => 0.0,
+            };
+            if sigma.is_finite() {
+                slope[2 * k] = sigma;
+                slope[2 * k + 1] = sigma;
+            }
+        }
+        slope
+    }
+
+    /// Reachability analysis with the limits tightened by `margin`; with `second_order`, the
+    /// path acceleration varies linearly along each segment with the slopes of
+    /// [`PathConstraints::slopes`].
+    fn profile(&self, robot: &Robot, margin: f64, second_order: bool) -> Result<Profile, Error> {
+        let n = self.s.len() - 1;
+        let mut slope = if second_order {
+            self.slopes(margin)
+        } else {
+            vec![0.0; n]
         };
-        let solution = reachability::solve(n, self.h, stage).map_err(|failed| {
+        let mut result = self.solve(1, &slope, margin);
+        if let Ok(solution) = &result {
+            // A segment whose x would dip to 0 inside (the motion would stop there) keeps a
+            // constant path acceleration instead.
+            let mut changed = false;
+            for i in 0..n {
+                if slope[i] != 0.0 && !positive_inside(self.h, solution, i, slope[i]) {
+                    slope[i] = 0.0;
+                    changed = true;
+                }
+            }
+            if changed {
+                result = self.solve(1, &slope, margin);
+            }
+        }
+        if result.is_err() && slope.iter().any(|&k| k != 0.0) {
+            slope = vec![0.0; n];
+            result = self.solve(1, &slope, margin);
+        }
+        let solution = result.map_err(|failed| {
+            let stage = |i: usize, out: &mut reachability::Stages| {
+                out.push(
+                    self.segment(1, i),
+                    self.h,
+                    margin,
+                    self.x_max(1, i, margin),
+                    0.0,
+                );
+            };
             // The first segment that is infeasible on its own (at any speed it may have), or
             // else the one where the backward pass failed.
             let mut one = reachability::Stages::default();
@@ -196,37 +305,53 @@ impl PathConstraints {
             reachability::infeasible(
                 robot,
                 self.s[i],
-                self.segment(i),
+                self.segment(1, i),
                 self.h,
                 margin,
-                x_max(i),
+                self.x_max(1, i, margin),
                 next,
             )
         })?;
-        let binding = (0..n)
-            .map(|i| {
-                let [p0, _, p1] = self.segment(i);
-                let (u, x0, x1) = (solution.u[i], solution.x[i], solution.x[i + 1]);
-                let (r0, s0) = p0.binding(u, x0);
-                let (r1, s1) = p1.binding(u, x1);
-                if r0 >= r1 {
-                    s0
-                } else {
-                    s1
-                }
-            })
-            .collect();
-        Profile::new(self.s.clone(), solution.x, solution.u, binding, margin).map_err(|i| {
-            Error::InfeasibleLimits {
-                kind: LimitKind::Velocity,
-                joint: None,
-                name: "the path".into(),
-                s: self.s[i],
-                value: 0.0,
-                limit: 0.0,
-            }
+        let binding = self.binding(1, &solution, &slope);
+        Profile::new(
+            self.s.clone(),
+            solution.x,
+            solution.u,
+            binding,
+            margin,
+            slope,
+        )
+        .map_err(|i| Error::InfeasibleLimits {
+            kind: LimitKind::Velocity,
+            joint: None,
+            name: "the path".into(),
+            s: self.s[i],
+            value: 0.0,
+            limit: 0.0,
         })
     }
+}
+
+/// Whether `x = s_d^2` stays positive inside segment `i` of length `h` with slope `k`:
+/// `x(theta) = x_i + 2 h u_i theta + k h^2 (theta^2 - theta)` (see
+/// [`reachability::segment_motion`]), at its minimum and at both ends, where it may be 0
+/// only at rest with the path acceleration pointing inwards (`s_dd > 0` at a start, `< 0` at
+/// an end).
+fn positive_inside(h: f64, solution: &reachability::GridSolution, i: usize, k: f64) -> bool {
+    let (x0, x1, u) = (solution.x[i], solution.x[i + 1], solution.u[i]);
+    let starts = x0 > 0.0 || (x0 == 0.0 && u - 0.5 * k * h > 0.0);
+    let stops = x1 > 0.0 || (x1 == 0.0 && u + 0.5 * k * h < 0.0);
+    if !(starts && stops) {
+        return false;
+    }
+    // x is convex in theta for k > 0, with its minimum at theta = 1/2 - u / (k h); concave
+    // otherwise, with its minimum at an end.
+    let theta = 0.5 - u / (k * h);
+    if k < 0.0 || theta <= 0.0 || theta >= 1.0 {
+        return true;
+    }
+    let (_, dx) = reachability::segment_motion(h, k, theta);
+    x0 + 2.0 * h * u * theta + dx > 0.0
 }
 
 /// The time-optimal profile of `geodesic` under `limits`, with the limits tightened by
@@ -247,7 +372,11 @@ pub fn time_optimal_profile(
     check_limits_for_time_optimal(robot, limits)?;
     let guards = Guards::default();
     let path = PathInterpolant::new(robot, metric, geodesic, &guards)?;
-    PathConstraints::new(robot, limits, &path, options)?.profile(robot, options.margin)
+    PathConstraints::new(robot, limits, &path, options)?.profile(
+        robot,
+        options.margin,
+        options.second_order,
+    )
 }
 
 /// The time-optimal trajectory of `geodesic` under `limits`, sampled at `rate` Hz from
@@ -274,7 +403,7 @@ pub fn time_optimal_trajectory(
     let mut margin = options.margin;
     let mut last_error = None;
     for _ in 0..4 {
-        let profile = constraints.profile(robot, margin)?;
+        let profile = constraints.profile(robot, margin, options.second_order)?;
         let duration = profile.duration();
         let sampling = SamplingOptions::uniform(duration, rate);
         sampling.validate()?;

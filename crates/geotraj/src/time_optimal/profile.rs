@@ -1,10 +1,16 @@
 //! [`Profile`]: a time-optimal `s(t)` as the grid solution of reachability analysis, with the
 //! exact time of every grid point and the limit that binds on each phase.
 //!
-//! On segment `i` the path acceleration `u_i` is constant, so with `tau = t - t_i`:
-//! `s_d = sqrt(x_i) + u_i tau`, `s = s_i + sqrt(x_i) tau + u_i tau^2 / 2`, and the segment
+//! On segment `i` the path acceleration is `u(s) = u_i + k_i (s - s_mid)` (`k_i`, the slope,
+//! is 0 on a first-order grid): `s_dd = u(s)` is linear, so with `tau = t - t_i`,
+//! `v_0 = sqrt(x_i)` and `z_0 = u(s_i)`,
+//! `s = s_i + v_0 S(tau) + z_0 D(tau)`, `s_d = v_0 C(tau) + z_0 S(tau)`,
+//! `s_dd = z_0 C(tau) + k v_0 S(tau)`, `s_ddd = k s_d`, where `C = cosh(w tau)`,
+//! `S = sinh(w tau) / w`, `D = (C - 1) / k = 2 sinh(w tau / 2)^2 / w^2` for `k = w^2 > 0`
+//! (`cos`, `sin` for `k < 0`; `1, tau, tau^2 / 2` for `k = 0`). A segment with `k_i = 0`
 //! takes `t_{i+1} - t_i = 2 h / (sqrt(x_i) + sqrt(x_{i+1}))` (the closed form of
-//! `(sqrt(x_{i+1}) - sqrt(x_i)) / u_i`, also valid for `u_i = 0`).
+//! `(sqrt(x_{i+1}) - sqrt(x_i)) / u_i`, also valid for `u_i = 0`); otherwise the time where
+//! `s = s_{i+1}` is found by Newton's method from that value (`s_d > 0` on such a segment).
 
 use crate::limits::LimitKind;
 use crate::time_law::Phase;
@@ -33,7 +39,7 @@ pub struct Profile {
     pub s: Vec<f64>,
     /// `x_i = s_d(s_i)^2` (1/s^2), `x_0 = x_N = 0`.
     pub x: Vec<f64>,
-    /// `u_i = s_dd` on `[s_i, s_{i+1}]` (1/s^2).
+    /// `u_i`, the path acceleration `s_dd` at the middle of `[s_i, s_{i+1}]` (1/s^2).
     pub u: Vec<f64>,
     /// `t_i`, the time at `s_i` (s); `t_N` is the duration.
     pub t: Vec<f64>,
@@ -41,6 +47,73 @@ pub struct Profile {
     pub binding: Vec<(LimitKind, Option<usize>)>,
     /// The relative margin the limits were tightened by.
     pub margin: f64,
+    /// `k_i = d s_dd / ds` on `[s_i, s_{i+1}]` (1/s^2): `s_dd = u_i + k_i (s - s_mid)`.
+    pub slope: Vec<f64>,
+}
+
+/// `(S, C, D)` at `tau` for `s_dd' = k s_d`-motion (see the module documentation).
+fn hyperbolic(k: f64, tau: f64) -> (f64, f64, f64) {
+    if k > 0.0 {
+        let w = k.sqrt();
+        let a = w * tau;
+        let half = (0.5 * a).sinh() / w;
+        (a.sinh() / w, a.cosh(), 2.0 * half * half)
+    } else if k < 0.0 {
+        let w = (-k).sqrt();
+        let a = w * tau;
+        let half = (0.5 * a).sin() / w;
+        (a.sin() / w, a.cos(), 2.0 * half * half)
+    } else {
+        (tau, 1.0, 0.5 * tau * tau)
+    }
+}
+
+/// The `tau > 0` where `D(tau) = d` (`d > 0`): from rest, `s_dd = z` covers `z D(tau)`.
+fn inverse_d(k: f64, d: f64) -> Option<f64> {
+    let r = (0.5 * d).sqrt();
+    let tau = if k > 0.0 {
+        let w = k.sqrt();
+        2.0 * (w * r).asinh() / w
+    } else if k < 0.0 {
+        let w = (-k).sqrt();
+        if w * r > 1.0 {
+            return None;
+        }
+        2.0 * (w * r).asin() / w
+    } else {
+        2.0 * r
+    };
+    (tau.is_finite() && tau > 0.0).then_some(tau)
+}
+
+/// The time a segment of length `h` takes from `s_d = v0` to `s_d = v1`, with `s_dd = z0` at
+/// its start and slope `k`. From rest (`v0 = 0`) or to rest (`v1 = 0`, with `s_dd = z0 + k h`
+/// at the end; time runs the same way back) the time is the closed form of `D(tau) = h / |z|`.
+fn segment_time(h: f64, v0: f64, v1: f64, z0: f64, k: f64) -> Option<f64> {
+    let mut tau = 2.0 * h / (v0 + v1);
+    if k == 0.0 {
+        return Some(tau);
+    }
+    if v0 == 0.0 {
+        return inverse_d(k, h / z0);
+    }
+    if v1 == 0.0 {
+        return inverse_d(k, -h / (z0 + k * h));
+    }
+    for _ in 0..50 {
+        let (sh, ch, d) = hyperbolic(k, tau);
+        let f = v0 * sh + z0 * d - h;
+        let speed = v0 * ch + z0 * sh;
+        if speed.is_nan() || speed <= 0.0 {
+            return None;
+        }
+        let step = f / speed;
+        tau -= step;
+        if step.abs() <= 1e-15 * tau {
+            return Some(tau);
+        }
+    }
+    (tau.is_finite() && tau > 0.0).then_some(tau)
 }
 
 impl Profile {
@@ -52,15 +125,19 @@ impl Profile {
         u: Vec<f64>,
         binding: Vec<(LimitKind, Option<usize>)>,
         margin: f64,
+        slope: Vec<f64>,
     ) -> Result<Profile, usize> {
         let mut t = Vec::with_capacity(s.len());
         t.push(0.0);
         for i in 0..u.len() {
-            let speed = x[i].sqrt() + x[i + 1].sqrt();
+            let (v0, v1) = (x[i].sqrt(), x[i + 1].sqrt());
+            let speed = v0 + v1;
             if speed.is_nan() || speed <= 0.0 {
                 return Err(i);
             }
-            t.push(t[i] + 2.0 * (s[i + 1] - s[i]) / speed);
+            let h = s[i + 1] - s[i];
+            let tau = segment_time(h, v0, v1, u[i] - 0.5 * slope[i] * h, slope[i]).ok_or(i)?;
+            t.push(t[i] + tau);
         }
         Ok(Profile {
             s,
@@ -69,6 +146,7 @@ impl Profile {
             t,
             binding,
             margin,
+            slope,
         })
     }
 
@@ -78,15 +156,17 @@ impl Profile {
     }
 
     /// `s(t)` and its derivatives; `t` is clamped to `[0, T]`, and at `T` the motion is at
-    /// rest at `s = 1`. The third derivative is 0 inside a segment (it is a sum of steps at
-    /// the grid points).
+    /// rest at `s = 1`. The third derivative is `k_i s_d` inside a segment (0 on a first-order
+    /// grid) and has steps at the grid points.
     pub fn phase(&self, t: f64) -> Phase {
         let duration = self.duration();
         if t >= duration {
             return Phase {
                 s: 1.0,
                 ds: 0.0,
-                dds: *self.u.last().expect("one segment"),
+                dds: self.u.last().expect("one segment")
+                    + 0.5 * self.slope.last().expect("one segment")
+                        * (1.0 - self.s[self.s.len() - 2]),
                 ddds: 0.0,
             };
         }
@@ -97,12 +177,15 @@ impl Profile {
             .saturating_sub(1)
             .min(self.u.len() - 1);
         let tau = t - self.t[i];
-        let (sd0, u) = (self.x[i].sqrt(), self.u[i]);
+        let k = self.slope[i];
+        let (v0, z0) = (self.x[i].sqrt(), self.u[i] - 0.5 * k * (self.s[i + 1] - self.s[i]));
+        let (sh, ch, d) = hyperbolic(k, tau);
+        let ds = (v0 * ch + z0 * sh).max(0.0);
         Phase {
-            s: (self.s[i] + sd0 * tau + 0.5 * u * tau * tau).clamp(0.0, 1.0),
-            ds: (sd0 + u * tau).max(0.0),
-            dds: u,
-            ddds: 0.0,
+            s: (self.s[i] + v0 * sh + z0 * d).clamp(self.s[i], self.s[i + 1]),
+            ds,
+            dds: z0 * ch + k * v0 * sh,
+            ddds: k * ds,
         }
     }
 

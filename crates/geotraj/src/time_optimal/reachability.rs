@@ -43,28 +43,36 @@ impl Stages {
 
     /// Appends the stage of a segment of length `h` from the constraints at its start, middle
     /// and end, the limits tightened by `margin`; `x_max` are the speed bounds at its start
-    /// and middle.
-    pub fn push(&mut self, points: [PointConstraints; 3], h: f64, margin: f64, x_max: [f64; 2]) {
+    /// and middle; `slope` is the segment's `du/ds` (see [`segment_motion`]).
+    pub fn push(
+        &mut self,
+        points: [PointConstraints; 3],
+        h: f64,
+        margin: f64,
+        x_max: [f64; 2],
+        slope: f64,
+    ) {
         let mut range = (0.0, x_max[0]);
         for (theta, pc) in [0.0, 0.5, 1.0].into_iter().zip(points) {
+            let (du, dx) = segment_motion(h, slope, theta);
+            let limit = 1.0 - margin;
             for b in pc.bounds {
-                // x at the point is x_i + 2 theta h u.
+                // x at the point is x_i + 2 theta h u_i + dx, u there is u_i + du.
                 let alpha = b.a + 2.0 * theta * h * b.b;
-                let limit = b.limit * (1.0 - margin);
+                let c = b.c + b.a * du + b.b * dx;
                 let (up, low) = (&mut self.upper, &mut self.lower);
-                add_half_plane(alpha, b.b, limit - b.c, up, low, &mut range);
-                add_half_plane(-alpha, -b.b, limit + b.c, up, low, &mut range);
+                add_half_plane(alpha, b.b, limit - c, up, low, &mut range);
+                add_half_plane(-alpha, -b.b, limit + c, up, low, &mut range);
             }
         }
+        let (_, dx_mid) = segment_motion(h, slope, 0.5);
+        let (up, low) = (&mut self.upper, &mut self.lower);
         if x_max[1].is_finite() {
-            add_half_plane(
-                h,
-                1.0,
-                x_max[1],
-                &mut self.upper,
-                &mut self.lower,
-                &mut range,
-            );
+            add_half_plane(h, 1.0, x_max[1] - dx_mid, up, low, &mut range);
+        }
+        if slope > 0.0 {
+            // x at the midpoint stays non-negative: x_i + h u_i + dx_mid >= 0.
+            add_half_plane(-h, -1.0, dx_mid, up, low, &mut range);
         }
         self.ends.push((self.upper.len(), self.lower.len()));
         self.x_range.push(range);
@@ -89,6 +97,18 @@ impl Stages {
         self.ends.clear();
         self.x_range.clear();
     }
+}
+
+/// How a segment of length `h` with path acceleration `u(s) = u_i + slope (s - s_mid)` departs
+/// at `s = s_i + theta h` from the constant-`u_i` motion: `(u - u_i, x - x_i - 2 theta h u_i)`
+/// `= (slope h (theta - 1/2), slope h^2 (theta^2 - theta))`, from `dx/ds = 2 u`. Both ends
+/// keep `x_{i+1} = x_i + 2 h u_i`; both offsets are constants, so every constraint stays
+/// linear in `(u_i, x_i)`.
+pub(crate) fn segment_motion(h: f64, slope: f64, theta: f64) -> (f64, f64) {
+    (
+        slope * h * (theta - 0.5),
+        slope * h * h * (theta * theta - theta),
+    )
 }
 
 /// The grid solution: `x_i` at the `N + 1` grid points, `u_i` on the `N` segments.
@@ -160,9 +180,9 @@ pub(crate) fn infeasible(
         limit,
     };
     for (theta, pc) in [0.0, 0.5, 1.0].into_iter().zip(points) {
-        for b in pc.bounds {
-            if b.c.abs() > b.limit * (1.0 - margin) {
-                return error(b.source, s + theta * h, b.c.abs(), b.limit);
+        for (b, &(limit, source)) in pc.bounds.iter().zip(pc.table) {
+            if b.c.abs() > 1.0 - margin {
+                return error(source, s + theta * h, b.c.abs() * limit, limit);
             }
         }
     }
@@ -170,17 +190,20 @@ pub(crate) fn infeasible(
         for drop in 0..points[k].bounds.len() {
             let mut kept = points[k].bounds.to_vec();
             let b = kept.remove(drop);
+            let mut table = points[k].table.to_vec();
+            let (limit, source) = table.remove(drop);
             let mut reduced = points;
             reduced[k].bounds = &kept;
+            reduced[k].table = &table;
             let mut stages = Stages::default();
-            stages.push(reduced, h, margin, x_max);
+            stages.push(reduced, h, margin, x_max, 0.0);
             let stage = stages.get(0);
             if let Some((lo, _)) = feasible_x(&stage, h, next) {
                 let (ulo, uhi) = u_range(&stage, h, next, lo);
                 let u = 0.5 * (ulo + uhi);
                 let x = lo + 2.0 * theta * h * u;
-                let value = (b.a * u + b.b * x + b.c).abs();
-                return error(b.source, s + theta * h, value, b.limit);
+                let value = (b.a * u + b.b * x + b.c).abs() * limit;
+                return error(source, s + theta * h, value, limit);
             }
         }
     }
