@@ -109,6 +109,32 @@ fn trajectory(
     .expect("feasible")
 }
 
+/// The time-optimal trajectory on the default grid, whose duration is checked against the
+/// known optimum `expected`: within the accuracy floor (0.05 %) above it on the default grid,
+/// and within 2e-5 on a grid of 2000 segments (the grid converges to the optimum).
+fn converging_trajectory(
+    robot: &Robot,
+    metric: &Metric,
+    g: &Geodesic,
+    limits: &Limits,
+    expected: f64,
+) -> (Profile, Trajectory) {
+    let (p, traj) = trajectory(robot, metric, g, limits);
+    let err = (p.duration() - expected) / expected;
+    assert!(
+        (-1e-9..5e-4).contains(&err),
+        "default grid: {} vs {expected}",
+        p.duration()
+    );
+    let fine = profile(robot, metric, g, limits, 2000).duration();
+    let err = (fine - expected) / expected;
+    assert!(
+        (-1e-9..2e-5).contains(&err),
+        "2000 segments: {fine} vs {expected}"
+    );
+    (p, traj)
+}
+
 /// The largest ratio of a sampled quantity to its limit, checked independently of the
 /// library's own check: velocity, acceleration, torque (inverse dynamics of the samples), tool
 /// speed, angular speed, per-axis acceleration. Also checks rest at both ends and the sample
@@ -195,14 +221,8 @@ fn one_joint_matches_the_closed_form_trapezoid_and_triangle() {
     ] {
         let g = joint_geodesic(&robot, &[0.1], &[0.1 + d]);
         let limits = vel_acc(1, v, a);
-        let (p, traj) = trajectory(&robot, &metric, &g, &limits);
         let expected = trapezoid_duration(d, v, a);
-        let err = (p.duration() - expected) / expected;
-        assert!(
-            (0.0..2e-5).contains(&err),
-            "d = {d}: {} vs {expected}",
-            p.duration()
-        );
+        let (p, traj) = converging_trajectory(&robot, &metric, &g, &limits, expected);
         let (ratio, _) = worst_ratio(&robot, &limits, &traj);
         assert!(ratio <= 1.0 + 1e-9 && ratio > 0.999, "{ratio}");
         // The phases: acceleration, (velocity,) acceleration.
@@ -234,13 +254,8 @@ fn a_torque_limit_on_one_joint_is_an_acceleration_limit_of_tau_over_inertia() {
         max_torque: vec![Some(tau)],
         ..Limits::default()
     };
-    let (p, traj) = trajectory(&robot, &Metric::joint(1), &g, &limits);
     let expected = trapezoid_duration(d, v, tau / inertia);
-    assert!(
-        ((p.duration() - expected) / expected).abs() < 2e-5,
-        "{} vs {expected}",
-        p.duration()
-    );
+    let (p, traj) = converging_trajectory(&robot, &Metric::joint(1), &g, &limits, expected);
     let (ratio, kind) = worst_ratio(&robot, &limits, &traj);
     assert!(ratio <= 1.0 && ratio > 0.9999, "{ratio} {kind:?}");
     assert!(p.phases().iter().any(|ph| ph.kind == LimitKind::Torque));
@@ -259,17 +274,17 @@ fn a_straight_joint_line_takes_the_one_joint_time_of_the_joint_that_moves_most()
         .fold(0.0, f64::max);
     for (v, a) in [(1.0, 2.0), (3.0, 1.0)] {
         let limits = vel_acc(6, v, a);
-        let (p, traj) = trajectory(&robot, &Metric::joint(6), &g, &limits);
         let expected = trapezoid_duration(most, v, a);
-        let err = (p.duration() - expected) / expected;
-        assert!((0.0..2e-5).contains(&err), "{} vs {expected}", p.duration());
+        let (_, traj) = converging_trajectory(&robot, &Metric::joint(6), &g, &limits, expected);
         assert!(worst_ratio(&robot, &limits, &traj).0 <= 1.0);
     }
 }
 
-/// The paper's move under velocity and acceleration limits: durations on grids of 500 to 8000
-/// segments, the order of convergence estimated from them and the optimum extrapolated
-/// (Richardson). The default grid is within 0.05 % of the extrapolated optimum.
+/// The paper's move under velocity and acceleration limits. The reference is the first-order
+/// grid (constant path acceleration per segment), which converges monotonically from above:
+/// durations on 500 to 8000 segments, the order of convergence estimated from them and the
+/// optimum extrapolated (Richardson). The default (second-order) grid is within 0.05 % above
+/// that optimum, and a fine second-order grid agrees with it to 1e-5.
 #[test]
 fn the_paper_move_converges_to_the_extrapolated_optimum() {
     let pm = paper_move();
@@ -292,9 +307,19 @@ fn the_paper_move_converges_to_the_extrapolated_optimum() {
         ],
         ..Limits::default()
     };
+    let solve = |segments: usize, second_order: bool| {
+        let options = TimeOptimalOptions {
+            segments,
+            second_order,
+            ..Default::default()
+        };
+        time_optimal_profile(&pm.robot, &pm.metric, &pm.geodesic, &limits, &options)
+            .expect("feasible")
+            .duration()
+    };
     let durations: Vec<f64> = [500, 1000, 2000, 4000, 8000]
         .iter()
-        .map(|&n| profile(&pm.robot, &pm.metric, &pm.geodesic, &limits, n).duration())
+        .map(|&n| solve(n, false))
         .collect();
     // Monotone from above, differences shrinking.
     for w in durations.windows(2) {
@@ -305,17 +330,15 @@ fn the_paper_move_converges_to_the_extrapolated_optimum() {
     let order = ((t1 - t2) / (t2 - t3)).log2();
     assert!(order > 0.8, "order {order}: {durations:?}");
     let optimum = t3 - (t2 - t3) / (2f64.powf(order) - 1.0);
-    let default = profile(
-        &pm.robot,
-        &pm.metric,
-        &pm.geodesic,
-        &limits,
-        TimeOptimalOptions::default().segments,
-    )
-    .duration();
+    let default = solve(TimeOptimalOptions::default().segments, true);
     let err = (default - optimum) / optimum;
-    eprintln!("paper move: durations {durations:?}, order {order:.2}, optimum {optimum:.9} s, default grid {err:.2e} above");
+    let fine = (solve(8000, true) - optimum) / optimum;
+    eprintln!(
+        "paper move: first-order durations {durations:?}, order {order:.2}, optimum \
+         {optimum:.9} s; default grid {err:.2e} above, second-order 8000 segments {fine:.2e}"
+    );
     assert!((0.0..5e-4).contains(&err), "{err}");
+    assert!(fine.abs() < 1e-5, "{fine}");
 }
 
 #[test]
@@ -445,8 +468,8 @@ fn a_joint_that_stands_still_on_the_path_is_no_trouble() {
         &[1.0, -0.3, -1.0, 0.4, -0.5, 0.2],
     );
     let limits = vel_acc(6, 1.0, 2.0);
-    let (p, traj) = trajectory(&robot, &Metric::joint(6), &g, &limits);
-    assert!((p.duration() - trapezoid_duration(1.0, 1.0, 2.0)).abs() < 2e-5 * p.duration());
+    let expected = trapezoid_duration(1.0, 1.0, 2.0);
+    let (_, traj) = converging_trajectory(&robot, &Metric::joint(6), &g, &limits, expected);
     assert!(worst_ratio(&robot, &limits, &traj).0 <= 1.0);
 }
 

@@ -41,8 +41,9 @@ use nalgebra::Vector3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TimeOptimalOptions {
     /// Grid segments `N` on `s in [0, 1]` (uniform). The duration converges to the optimum
-    /// from above as `N` grows, about linearly in `1 / N` (docs/design.md section 6): on the
-    /// paper's move the default is 3e-4 above the extrapolated optimum. Default 2000.
+    /// from above as `N` grows: about as `1 / N` on a first-order grid, faster on the
+    /// second-order one (docs/time-optimal.md): on the paper's move the default is 3e-4 above
+    /// the extrapolated optimum. Default 256.
     pub segments: usize,
     /// Gravitational acceleration in the world frame (m/s^2) for torque limits. Default
     /// `(0, 0, -9.81)`.
@@ -62,7 +63,7 @@ pub struct TimeOptimalOptions {
 impl Default for TimeOptimalOptions {
     fn default() -> Self {
         TimeOptimalOptions {
-            segments: 400,
+            segments: 256,
             gravity: Vector3::new(0.0, 0.0, -9.81),
             margin: 1e-6,
             second_order: true,
@@ -175,16 +176,24 @@ impl PathConstraints {
         ]
     }
 
+    /// Room for the stages of a solve on this grid.
+    fn stages(&self) -> reachability::Stages {
+        let n = self.s.len() - 1;
+        reachability::Stages::with_capacity(n, 6 * self.table.table.len() + 4)
+    }
+
     /// Reachability analysis on the grid of every `stride`-th point with the limits
-    /// tightened by `margin` and the slopes `slope` (one per segment of that grid).
+    /// tightened by `margin` and the slopes `slope` (one per segment of that grid), in the
+    /// memory of `stages`.
     fn solve(
         &self,
         stride: usize,
         slope: &[f64],
         margin: f64,
+        stages: &mut reachability::Stages,
     ) -> Result<reachability::GridSolution, usize> {
         let h = stride as f64 * self.h;
-        reachability::solve(slope.len(), h, |i, out| {
+        reachability::solve(slope.len(), h, stages, |i, out| {
             out.push(
                 self.segment(stride, i),
                 h,
@@ -220,33 +229,49 @@ impl PathConstraints {
     }
 
     /// The slopes `du/ds` for the segments of this grid from a solve on the grid of every
-    /// other point: on each run of that grid's segments with the same binding limit, the
-    /// central difference of its `u` (one-sided at the ends of a run); 0 on runs of one
-    /// segment and where the coarse solve fails.
-    fn slopes(&self, margin: f64) -> Vec<f64> {
+    /// other point. Inside a run of that grid's segments with the same binding limit where
+    /// `u` is smooth (its two one-sided differences agree to half their size), the central
+    /// difference of `u`; at the ends of a run, that of the neighbour inside it; 0 elsewhere
+    /// (where the binding limit switches, `u` has a kink or a step, and a slope taken across
+    /// it would be of order `u / h`) and where the coarse solve fails.
+    fn slopes(&self, margin: f64, stages: &mut reachability::Stages) -> Vec<f64> {
         let n = self.s.len() - 1;
         let mut slope = vec![0.0; n];
         if n < 8 || n % 2 != 0 {
             return slope;
         }
         let nc = n / 2;
-        let Ok(coarse) = self.solve(2, &vec![0.0; nc], margin) else {
+        let Ok(coarse) = self.solve(2, &vec![0.0; nc], margin, stages) else {
             return slope;
         };
         let binding = self.binding(2, &coarse, &vec![0.0; nc]);
         let hc = 2.0 * self.h;
+        let u = &coarse.u;
+        let smooth: Vec<Option<f64>> = (0..nc)
+            .map(|k| {
+                if k == 0 || k + 1 == nc {
+                    return None;
+                }
+                if binding[k - 1] != binding[k] || binding[k + 1] != binding[k] {
+                    return None;
+                }
+                let (back, ahead) = (u[k] - u[k - 1], u[k + 1] - u[k]);
+                let central = (u[k + 1] - u[k - 1]) / (2.0 * hc);
+                ((ahead - back).abs() <= 0.5 * (ahead.abs() + back.abs()) && central.is_finite())
+                    .then_some(central)
+            })
+            .collect();
         for k in 0..nc {
-            let same = |j: Option<usize>| j.is_some_and(|j| j < nc && binding[j] == binding[k]);
-            let sigma = match (same(k.checked_sub(1)), same(Some(k + 1))) {
-                (true, true) => (coarse.u[k + 1] - coarse.u[k - 1]) / (2.0 * hc),
-                (true, false) => (coarse.u[k] - coarse.u[k - 1]) / hc,
-                (false, true) => (coarse.u[k + 1] - coarse.u[k]) / hc,
-                (false, false) => 0.0,
+            let inside = |j: Option<usize>| {
+                j.filter(|&j| j < nc && binding[j] == binding[k])
+                    .and_then(|j| smooth[j])
             };
-            if sigma.is_finite() {
-                slope[2 * k] = sigma;
-                slope[2 * k + 1] = sigma;
-            }
+            let sigma = smooth[k]
+                .or_else(|| inside(k.checked_sub(1)))
+                .or_else(|| inside(Some(k + 1)))
+                .unwrap_or(0.0);
+            slope[2 * k] = sigma;
+            slope[2 * k + 1] = sigma;
         }
         slope
     }
@@ -256,12 +281,13 @@ impl PathConstraints {
     /// [`PathConstraints::slopes`].
     fn profile(&self, robot: &Robot, margin: f64, second_order: bool) -> Result<Profile, Error> {
         let n = self.s.len() - 1;
+        let mut stages = self.stages();
         let mut slope = if second_order {
-            self.slopes(margin)
+            self.slopes(margin, &mut stages)
         } else {
             vec![0.0; n]
         };
-        let mut result = self.solve(1, &slope, margin);
+        let mut result = self.solve(1, &slope, margin, &mut stages);
         if let Ok(solution) = &result {
             // A segment whose x would dip to 0 inside (the motion would stop there) keeps a
             // constant path acceleration instead.
@@ -273,12 +299,12 @@ impl PathConstraints {
                 }
             }
             if changed {
-                result = self.solve(1, &slope, margin);
+                result = self.solve(1, &slope, margin, &mut stages);
             }
         }
         if result.is_err() && slope.iter().any(|&k| k != 0.0) {
             slope = vec![0.0; n];
-            result = self.solve(1, &slope, margin);
+            result = self.solve(1, &slope, margin, &mut stages);
         }
         let solution = result.map_err(|failed| {
             let stage = |i: usize, out: &mut reachability::Stages| {

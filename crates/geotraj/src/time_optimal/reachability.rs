@@ -60,9 +60,25 @@ impl Stages {
                 // x at the point is x_i + 2 theta h u_i + dx, u there is u_i + du.
                 let alpha = b.a + 2.0 * theta * h * b.b;
                 let c = b.c + b.a * du + b.b * dx;
-                let (up, low) = (&mut self.upper, &mut self.lower);
-                add_half_plane(alpha, b.b, limit - c, up, low, &mut range);
-                add_half_plane(-alpha, -b.b, limit + c, up, low, &mut range);
+                if alpha != 0.0 {
+                    // |alpha u + b x + c| <= limit: u between (+-limit - c - b x) / alpha.
+                    let inv = 1.0 / alpha;
+                    let slope = -b.b * inv;
+                    let (hi, lo) = ((limit - c) * inv, (-limit - c) * inv);
+                    let (up, low) = if alpha > 0.0 { (hi, lo) } else { (lo, hi) };
+                    self.upper.push(Line {
+                        intercept: up,
+                        slope,
+                    });
+                    self.lower.push(Line {
+                        intercept: low,
+                        slope,
+                    });
+                } else {
+                    let (up, low) = (&mut self.upper, &mut self.lower);
+                    add_half_plane(alpha, b.b, limit - c, up, low, &mut range);
+                    add_half_plane(-alpha, -b.b, limit + c, up, low, &mut range);
+                }
             }
         }
         let (_, dx_mid) = segment_motion(h, slope, 0.5);
@@ -76,6 +92,11 @@ impl Stages {
         }
         self.ends.push((self.upper.len(), self.lower.len()));
         self.x_range.push(range);
+    }
+
+    /// The number of stages.
+    pub fn len(&self) -> usize {
+        self.ends.len()
     }
 
     /// Stage `i`.
@@ -118,23 +139,21 @@ pub(crate) struct GridSolution {
 }
 
 /// Backward and forward passes over `n` segments of length `h`, `stage(i, out)` appending the
-/// stage of segment `i` to an empty `out` (stages are built where they are used, twice, rather
-/// than stored: that is cheaper than the memory of all of them). Fails with the index of the
-/// segment where no admissible motion exists.
+/// stage of segment `i` to `out`. The backward pass stores every stage in `stages` (emptied
+/// first; stage `i` at `n - 1 - i`), the forward pass reads them back. Fails with the index of
+/// the segment where no admissible motion exists.
 pub(crate) fn solve(
     n: usize,
     h: f64,
+    stages: &mut Stages,
     stage: impl Fn(usize, &mut Stages),
 ) -> Result<GridSolution, usize> {
-    let mut scratch = Stages::with_capacity(1, 64);
-    let build = |i: usize, scratch: &mut Stages| {
-        scratch.clear();
-        stage(i, scratch);
-    };
+    stages.clear();
     let mut sets = vec![(0.0, 0.0); n + 1];
     for i in (0..n).rev() {
-        build(i, &mut scratch);
-        sets[i] = feasible_x(&scratch.get(0), h, sets[i + 1]).ok_or(i)?;
+        stage(i, stages);
+        let last = stages.len() - 1;
+        sets[i] = feasible_x(&stages.get(last), h, sets[i + 1]).ok_or(i)?;
     }
     if sets[0].0 > 0.0 {
         return Err(0);
@@ -142,8 +161,7 @@ pub(crate) fn solve(
     let mut x = vec![0.0; n + 1];
     let mut u = vec![0.0; n];
     for i in 0..n {
-        build(i, &mut scratch);
-        let (_, hi) = u_range(&scratch.get(0), h, sets[i + 1], x[i]);
+        let (_, hi) = u_range(&stages.get(n - 1 - i), h, sets[i + 1], x[i]);
         let next = if i + 1 == n {
             0.0
         } else {
