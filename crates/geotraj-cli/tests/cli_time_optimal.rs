@@ -160,8 +160,8 @@ fn bad_limits_are_one_clear_error_each() {
         e.contains("neither an acceleration nor a torque limit"),
         "{e}"
     );
-    let e = with(&["--max-acceleration", "1", "--max-jerk", "10"]);
-    assert!(e.contains("not supported"), "{e}");
+    let e = with(&["--max-acceleration", "1", "--max-jerk", "-10"]);
+    assert!(e.contains("--max-jerk"), "{e}");
     let e = with(&["--max-acceleration", "1", "--max-tool-speed", "-0.1"]);
     assert!(e.contains("--max-tool-speed"), "{e}");
     // A limit flag without the optimal law would be ignored: an error instead.

@@ -3,7 +3,7 @@
 //! velocity and acceleration limits: the default (second-order) grid, half and twice its size,
 //! and beside it the first-order grid of 2000 segments (constant path acceleration per
 //! segment) that reaches about the same accuracy; and the same law sampled at 1 kHz and
-//! checked against every limit.
+//! checked against every limit; and the jerk-limited law of the same move.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use geotraj::geodesic::{solve_geodesic, BoundaryValueOptions};
@@ -82,6 +82,19 @@ fn bench(c: &mut Criterion) {
             },
         );
     }
+    let with_jerk = Limits {
+        max_jerk: vec![Some(20.0); 6],
+        ..limits.clone()
+    };
+    c.bench_function(
+        "time-optimal profile, paper move, velocity + acceleration + jerk 20",
+        |b| {
+            b.iter(|| {
+                time_optimal_profile(&robot, &metric, &geodesic, black_box(&with_jerk), &default)
+                    .expect("feasible")
+            })
+        },
+    );
     c.bench_function(
         "time-optimal trajectory, paper move, velocity + acceleration, sampled at 1 kHz and checked",
         |b| {

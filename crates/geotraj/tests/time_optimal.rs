@@ -13,7 +13,7 @@ use geotraj::robot::description::{DhJointDescription, InertialDescription, Robot
 use geotraj::robot::dh::DhConvention;
 use geotraj::robot::JointKind;
 use geotraj::time_optimal::{
-    time_optimal_profile, time_optimal_trajectory, Profile, TimeOptimalOptions,
+    time_optimal_profile, time_optimal_trajectory, DoubleS, Profile, TimeOptimalOptions,
 };
 use geotraj::trajectory::{cartesian_deviation, Trajectory};
 use geotraj::{Error, LimitKind, Limits, LimitsError, Robot};
@@ -158,6 +158,9 @@ fn ratios(robot: &Robot, limits: &Limits, traj: &Trajectory) -> Vec<(LimitKind, 
     assert!(samples.windows(2).all(|w| w[1].t > w[0].t));
     for end in [&samples[0], samples.last().unwrap()] {
         assert!(end.qd.max_abs() < 1e-12, "not at rest: {:?}", end.qd);
+        if limits.has_jerk() {
+            assert!(end.qdd.max_abs() < 1e-9, "not at rest: {:?}", end.qdd);
+        }
     }
     let mut worst: Vec<(LimitKind, f64)> = Vec::new();
     let mut see = |r: f64, k: LimitKind| match worst.iter_mut().find(|(kind, _)| *kind == k) {
@@ -171,6 +174,9 @@ fn ratios(robot: &Robot, limits: &Limits, traj: &Trajectory) -> Vec<(LimitKind, 
             }
             if let Some(a) = limits.acceleration(i) {
                 see(smp.qdd[i].abs() / a, LimitKind::Acceleration);
+            }
+            if let Some(j) = limits.jerk(i) {
+                see(smp.qddd[i].abs() / j, LimitKind::Jerk);
             }
         }
         if limits.has_torque() {
@@ -511,7 +517,7 @@ fn a_seeded_random_suite_holds_every_limit_at_every_sample() {
         segments: 300,
         ..Default::default()
     };
-    let (mut moves, mut torque_moves) = (0, 0);
+    let (mut moves, mut torque_moves, mut jerk_moves) = (0, 0, 0);
     while moves < 1000 {
         let robot = &arms[moves % arms.len()];
         let n = robot.dof();
@@ -537,6 +543,10 @@ fn a_seeded_random_suite_holds_every_limit_at_every_sample() {
         }
         if rng.random_bool(0.2) {
             limits.max_tool_acceleration = Some(rng.random_range(0.5..5.0));
+        }
+        if moves % 4 == 1 {
+            limits.max_jerk = per_joint(&mut rng, 2.0, 50.0);
+            jerk_moves += 1;
         }
         let torque = Limits::from_robot(robot).max_torque;
         if !torque.is_empty()
@@ -577,6 +587,7 @@ fn a_seeded_random_suite_holds_every_limit_at_every_sample() {
         moves += 1;
     }
     assert!(torque_moves > 100, "{torque_moves}");
+    assert!(jerk_moves > 200, "{jerk_moves}");
 }
 
 #[test]
@@ -682,14 +693,17 @@ fn bad_limits_are_each_their_own_error() {
         })
     );
     assert!(e.to_string().contains("joint 5"), "{e}");
-    let jerk = Limits {
+    let mut jerk = Limits {
         max_jerk: vec![Some(10.0); 6],
         ..vel_acc(6, 1.0, 1.0)
     };
+    jerk.max_jerk[2] = Some(-3.0);
     assert_eq!(
         run(&jerk),
-        Error::Limits(LimitsError::Unsupported {
-            kind: LimitKind::Jerk
+        Error::Limits(LimitsError::Negative {
+            kind: LimitKind::Jerk,
+            joint: Some(3),
+            value: -3.0
         })
     );
 }
@@ -878,4 +892,185 @@ fn the_planner_plans_time_optimally_to_a_pose_goal() {
     .plan(start, goal)
     .unwrap();
     assert_eq!(other.trajectory.duration, plan.trajectory.duration);
+}
+
+/// Checks a double-S against itself by central differences (velocity of position,
+/// acceleration of velocity, jerk of acceleration, away from the jerk switches), against its
+/// limits, and for rest at `d` at the end.
+fn check_double_s(d: f64, v: f64, a: f64, j: f64) -> DoubleS {
+    let p = DoubleS::new(d, v, a, j);
+    let total = p.duration();
+    let dt = 1e-5 * total;
+    for k in 1..2000 {
+        let t = total * k as f64 / 2000.0;
+        let (before, st, after) = (p.state(t - dt), p.state(t), p.state(t + dt));
+        assert!(st.v <= v * (1.0 + 1e-12) && st.v >= -1e-12, "{st:?}");
+        assert!(st.a.abs() <= a * (1.0 + 1e-12) && st.j.abs() <= j, "{st:?}");
+        let derivative =
+            |f: fn(&geotraj::time_optimal::AxisState) -> f64| (f(&after) - f(&before)) / (2.0 * dt);
+        assert!((derivative(|s| s.p) - st.v).abs() < 1e-6 * (v + a + j) * d.max(1.0));
+        if before.j == after.j {
+            assert!((derivative(|s| s.v) - st.a).abs() < 1e-6 * (a + j), "{t}");
+            assert!((derivative(|s| s.a) - st.j).abs() < 1e-6 * j, "{t}");
+        }
+    }
+    let end = p.state(total);
+    assert!((end.p - d).abs() < 1e-12 * d && end.v.abs() < 1e-12 * v && end.a.abs() < 1e-9 * a);
+    p
+}
+
+#[test]
+fn the_double_s_matches_hand_derived_durations_and_its_own_integral() {
+    // Pure jerk (neither v nor a reached): d = 2 j Tj^3, T = 4 Tj.
+    let p = check_double_s(1.0, 1.0, 1.0, 1.0);
+    assert!((p.duration() - 4.0 * 0.5f64.cbrt()).abs() < 1e-12);
+    // v reached, a just reached (v j = a^2): Tj = 1, Ta = 2, cruise 10 / 1 - 2 = 8: T = 12.
+    let p = check_double_s(10.0, 1.0, 1.0, 1.0);
+    assert!((p.duration() - 12.0).abs() < 1e-12);
+    assert!((p.peak_velocity() - 1.0).abs() < 1e-12);
+    // a reached, v not: Tj = 0.1, d = a (Ta - Tj) Ta, T = 2 Ta.
+    let p = check_double_s(10.0, 10.0, 1.0, 10.0);
+    let ta = 0.5 * (0.1 + (0.01f64 + 40.0).sqrt());
+    assert!((p.duration() - 2.0 * ta).abs() < 1e-12);
+    assert!((p.peak_acceleration() - 1.0).abs() < 1e-12 && p.peak_velocity() < 10.0);
+    // v reached, a not (v j < a^2): Tj = sqrt(v / j), Ta = 2 Tj, T = 2 Ta + d / v - Ta.
+    let p = check_double_s(3.0, 0.5, 4.0, 2.0);
+    let tj = (0.5f64 / 2.0).sqrt();
+    assert!((p.duration() - (2.0 * tj + 3.0 / 0.5)).abs() < 1e-12);
+    // Never below the single-limit bounds: d / v, 2 sqrt(d / a) and the pure-jerk time
+    // (32 d / j)^(1/3).
+    let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+    for _ in 0..200 {
+        let (d, v, a, j) = (
+            rng.random_range(0.01..5.0),
+            rng.random_range(0.1..3.0),
+            rng.random_range(0.1..10.0),
+            rng.random_range(0.5..100.0),
+        );
+        let t = DoubleS::new(d, v, a, j).duration();
+        for bound in [d / v, 2.0 * (d / a).sqrt(), (32.0 * d / j).cbrt()] {
+            assert!(t >= bound * (1.0 - 1e-12), "{d} {v} {a} {j}: {t} < {bound}");
+        }
+        // Continuous and increasing in d across the branches of the closed form.
+        let t2 = DoubleS::new(d * (1.0 + 1e-9), v, a, j).duration();
+        assert!(t2 >= t && t2 - t < 1e-6 * t, "{t} {t2}");
+    }
+}
+
+fn vel_acc_jerk(n: usize, v: f64, a: f64, j: f64) -> Limits {
+    Limits {
+        max_jerk: vec![Some(j); n],
+        ..vel_acc(n, v, a)
+    }
+}
+
+#[test]
+fn a_straight_joint_line_with_jerk_limits_takes_the_one_joint_double_s_of_the_joint_that_moves_most(
+) {
+    let robot = rs06l();
+    let q0 = [-1.2, -0.4, -1.9, 0.1, -0.5, -0.6];
+    let q1 = [0.3, 0.2, -1.0, 0.9, -0.1, 0.4];
+    let g = joint_geodesic(&robot, &q0, &q1);
+    let most = q0
+        .iter()
+        .zip(&q1)
+        .map(|(a, b)| (b - a).abs())
+        .fold(0.0, f64::max);
+    for (v, a, j) in [(1.0, 2.0, 5.0), (3.0, 1.0, 20.0), (0.5, 4.0, 1.0)] {
+        let limits = vel_acc_jerk(6, v, a, j);
+        let (p, traj) = trajectory(&robot, &Metric::joint(6), &g, &limits);
+        let expected = DoubleS::new(most, v, a, j).duration();
+        assert!(
+            (p.duration() - expected).abs() < 1e-9,
+            "{} vs {expected}",
+            p.duration()
+        );
+        let worst = ratios(&robot, &limits, &traj);
+        for (kind, r) in &worst {
+            assert!(*r <= 1.0 + 1e-9, "{kind:?} {r}");
+        }
+        // The jerk limit binds on the jerk phases (sampled at 1 kHz: within a step of the
+        // phase's end, where the jerk is exactly the limit).
+        let jerk = worst.iter().find(|(k, _)| *k == LimitKind::Jerk).unwrap().1;
+        assert!(jerk > 1.0 - 1e-9, "{jerk}");
+    }
+}
+
+/// The paper's move under velocity, acceleration and jerk limits: every limit held at every
+/// sample, the ends at rest, the jerk limit binding, and the duration between the
+/// second-order optimum (a lower bound: the same limits without jerk) and a stated bound
+/// above it.
+#[test]
+fn jerk_limits_bind_on_the_paper_move() {
+    let pm = paper_move();
+    let without = Limits {
+        max_velocity: vec![
+            Some(1.0),
+            Some(1.0),
+            Some(1.2),
+            Some(2.0),
+            Some(2.0),
+            Some(3.0),
+        ],
+        max_acceleration: vec![
+            Some(2.0),
+            Some(2.0),
+            Some(3.0),
+            Some(5.0),
+            Some(5.0),
+            Some(8.0),
+        ],
+        ..Limits::default()
+    };
+    let second_order = profile(&pm.robot, &pm.metric, &pm.geodesic, &without, 2000).duration();
+    let mut last = f64::INFINITY;
+    for jerk in [5.0, 20.0, 200.0] {
+        let limits = Limits {
+            max_jerk: vec![Some(jerk); 6],
+            ..without.clone()
+        };
+        let (p, traj) = trajectory(&pm.robot, &pm.metric, &pm.geodesic, &limits);
+        let worst = ratios(&pm.robot, &limits, &traj);
+        for (kind, r) in &worst {
+            assert!(*r <= 1.0 + 1e-9, "{kind:?} {r}");
+        }
+        let law = p.jerk_limited.expect("a jerk-limited law");
+        // Lower bounds on the jerk-limited optimum: the second-order optimum, and each joint's
+        // one-axis double-S over its displacement.
+        let start = &traj.samples[0].q;
+        let end = &traj.samples.last().unwrap().q;
+        let one_axis = (0..6)
+            .map(|i| {
+                let d = (end[i] - start[i]).abs();
+                DoubleS::new(
+                    d,
+                    without.velocity(i).unwrap(),
+                    without.acceleration(i).unwrap(),
+                    jerk,
+                )
+                .duration()
+            })
+            .fold(0.0, f64::max);
+        let lower = second_order.max(one_axis);
+        eprintln!(
+            "paper move, jerk {jerk}: T = {:.6} s, {:.4} x the lower bound {lower:.6} s \
+             (second order {second_order:.6} s, one axis {one_axis:.6} s); worst ratios \
+             {worst:?}; bounds set by {:?} {:?} {:?}",
+            p.duration(),
+            p.duration() / lower,
+            law.speed_limit,
+            law.acceleration_limit,
+            law.jerk_limit
+        );
+        assert!(p.duration() >= lower, "{} < {lower}", p.duration());
+        assert_eq!(law.jerk_limit.0, LimitKind::Jerk);
+        // The jerk limit is active: a lower limit makes the move slower.
+        assert!(p.duration() < last, "{} vs {last}", p.duration());
+        last = p.duration();
+        // The tool still follows the geodesic: q at every sample is the path at its s.
+        for smp in traj.samples.iter().step_by(5) {
+            let on_path = pm.geodesic.path.eval(smp.s).q;
+            assert!(smp.q.sub(&on_path).max_abs() < 1e-9);
+        }
+    }
 }

@@ -90,6 +90,10 @@ pub(crate) struct PathTable {
     pub bounds: Vec<Scaled>,
     pub table: Vec<(f64, Source)>,
     pub speeds: Vec<(f64, Source)>,
+    /// Per point, per joint with a jerk limit `j_i`: `(|q'_i|, |q''_i|, |q'''_i|) / j_i`.
+    pub jerks: Vec<[f64; 3]>,
+    /// The joints of `jerks`' entries, the same at every point.
+    pub jerk_sources: Vec<Source>,
 }
 
 impl PathTable {
@@ -116,6 +120,20 @@ impl PathTable {
                 }
             });
         self.speeds.push(speed);
+    }
+
+    /// Appends one point's jerk rows for the joints with a jerk limit in `limits`.
+    pub fn push_jerks(&mut self, limits: &Limits, p: &PathPoint) {
+        let first = self.jerks.is_empty();
+        for i in 0..p.v.len() {
+            if let Some(j) = limits.jerk(i) {
+                self.jerks
+                    .push([p.v[i].abs() / j, p.a[i].abs() / j, p.j[i].abs() / j]);
+                if first {
+                    self.jerk_sources.push((LimitKind::Jerk, Some(i)));
+                }
+            }
+        }
     }
 
     /// Point `k`.

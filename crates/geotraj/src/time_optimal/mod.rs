@@ -21,16 +21,21 @@
 //! supported yet ([`crate::LimitsError::Unsupported`]).
 
 mod constraints;
+mod double_s;
+mod jerk;
 mod lp;
 mod profile;
 mod reachability;
 
+pub use double_s::{AxisState, DoubleS};
+pub use jerk::JerkLimitedLaw;
 pub use profile::{Profile, ProfilePhase};
 
 use crate::dynamics::{inverse_dynamics, require_inertials};
 use crate::error::{Error, LimitsError};
 use crate::geodesic::{Geodesic, Guards};
 use crate::limits::{LimitKind, Limits};
+use crate::linalg::JointVector;
 use crate::metric::Metric;
 use crate::robot::Robot;
 use crate::trajectory::{assemble, PathInterpolant, SamplingOptions, Trajectory};
@@ -104,12 +109,6 @@ impl TimeOptimalOptions {
 /// yet).
 pub fn check_limits_for_time_optimal(robot: &Robot, limits: &Limits) -> Result<(), Error> {
     limits.validate(robot.dof())?;
-    if limits.has_jerk() {
-        return Err(LimitsError::Unsupported {
-            kind: LimitKind::Jerk,
-        }
-        .into());
-    }
     limits.require_acceleration_or_torque(robot)?;
     if limits.has_torque() {
         require_inertials(robot)
@@ -124,6 +123,12 @@ struct PathConstraints {
     h: f64,
     /// `2N + 1` points: grid point `i` at index `2i`, the midpoint of segment `i` at `2i + 1`.
     table: PathTable,
+    /// Whether every constraint coefficient is nearly the same at every point (joint limits
+    /// only, on a path with constant `q'` and zero `q''`, `q'''` to 1e-6 of `|q'|`, as a
+    /// straight joint line is up to its integration's rounding): then the limits at the points
+    /// hold between them too, and the jerk-limited law takes no margin (the sample check still
+    /// applies).
+    constant: bool,
 }
 
 impl PathConstraints {
@@ -138,18 +143,40 @@ impl PathConstraints {
         let s: Vec<f64> = (0..=n).map(|i| i as f64 * h).collect();
         let mut lists = ConstraintLists::default();
         let mut table = PathTable::default();
+        let mut first: Option<JointVector> = None;
+        let (mut scale, mut change) = (0.0f64, 0.0f64);
         for k in 0..=2 * n {
             let sk = if k == 2 * n { 1.0 } else { k as f64 * 0.5 * h };
             lists.bounds.clear();
             lists.speeds.clear();
-            point_constraints(robot, limits, options.gravity, &path.point(sk)?, &mut lists)?;
+            let p = path.point(sk)?;
+            point_constraints(robot, limits, options.gravity, &p, &mut lists)?;
             if k == 0 {
                 table.bounds.reserve((2 * n + 1) * lists.bounds.len());
                 table.speeds.reserve(2 * n + 1);
             }
             table.push(&lists);
+            if limits.has_jerk() {
+                table.push_jerks(limits, &p);
+            }
+            let v0 = *first.get_or_insert(p.v);
+            scale = scale.max(p.v.max_abs());
+            change = change
+                .max(p.v.sub(&v0).max_abs())
+                .max(p.a.max_abs())
+                .max(p.j.max_abs());
         }
-        Ok(PathConstraints { s, h, table })
+        let joint_only = !limits.has_torque()
+            && limits.max_tool_speed.is_none()
+            && limits.max_tool_angular_speed.is_none()
+            && limits.max_tool_acceleration.is_none();
+        let constant = joint_only && change <= 1e-6 * scale;
+        Ok(PathConstraints {
+            s,
+            h,
+            table,
+            constant,
+        })
     }
 
     fn point(&self, k: usize) -> PointConstraints<'_> {
@@ -280,6 +307,9 @@ impl PathConstraints {
     /// path acceleration varies linearly along each segment with the slopes of
     /// [`PathConstraints::slopes`].
     fn profile(&self, robot: &Robot, margin: f64, second_order: bool) -> Result<Profile, Error> {
+        if !self.table.jerk_sources.is_empty() {
+            return self.jerk_profile(robot, margin);
+        }
         let n = self.s.len() - 1;
         let mut stages = self.stages();
         let mut slope = if second_order {
@@ -355,6 +385,45 @@ impl PathConstraints {
             value: 0.0,
             limit: 0.0,
         })
+    }
+}
+
+impl PathConstraints {
+    /// The jerk-limited law ([`jerk::jerk_limited_law`]) with the limits tightened by `margin`
+    /// (none on a path with constant coefficients), as a profile on this grid.
+    fn jerk_profile(&self, robot: &Robot, margin: f64) -> Result<Profile, Error> {
+        let margin = if self.constant { 0.0 } else { margin };
+        let law = jerk::jerk_limited_law(&self.table, margin).ok_or_else(|| {
+            // Infeasible at rest: the second-order analysis names the limit and the place.
+            match self.profile_without_jerk(robot, margin) {
+                Err(e) => e,
+                Ok(_) => Error::InfeasibleLimits {
+                    kind: LimitKind::Jerk,
+                    joint: None,
+                    name: "the path".into(),
+                    s: 0.0,
+                    value: 0.0,
+                    limit: 0.0,
+                },
+            }
+        })?;
+        Ok(Profile::from_jerk_limited(self.s.clone(), law, margin))
+    }
+
+    /// The second-order law on the same points, ignoring jerk.
+    fn profile_without_jerk(&self, robot: &Robot, margin: f64) -> Result<Profile, Error> {
+        let table = PathTable {
+            jerks: Vec::new(),
+            jerk_sources: Vec::new(),
+            ..self.table.clone()
+        };
+        PathConstraints {
+            s: self.s.clone(),
+            h: self.h,
+            table,
+            constant: self.constant,
+        }
+        .profile(robot, margin, true)
     }
 }
 
@@ -457,7 +526,8 @@ pub fn time_optimal_trajectory(
 
 /// Checks every sample of `trajectory` against every limit in `limits` (joint velocity,
 /// acceleration and jerk, torque by inverse dynamics under `gravity`, tool speed, angular
-/// speed and per-axis linear acceleration). The first violation in time is an
+/// speed and per-axis linear acceleration), each up to a relative `1e-12` of rounding. The
+/// first violation in time is an
 /// [`Error::LimitViolation`] (joint 0 and name "tool" for a tool limit).
 pub fn check_samples(
     robot: &Robot,
@@ -484,7 +554,7 @@ pub fn check_samples(
                 (LimitKind::Jerk, smp.qddd[i], limits.jerk(i)),
             ] {
                 if let Some(l) = limit {
-                    if value.abs() > l {
+                    if value.abs() > l * ROUNDING {
                         return Err(violation(kind, Some(i), smp.t, value, l));
                     }
                 }
@@ -494,7 +564,7 @@ pub fn check_samples(
             let tau = inverse_dynamics(robot, &smp.q, &smp.qd, &smp.qdd, gravity)?;
             for i in 0..n {
                 if let Some(l) = limits.torque(i) {
-                    if tau[i].abs() > l {
+                    if tau[i].abs() > l * ROUNDING {
                         return Err(violation(LimitKind::Torque, Some(i), smp.t, tau[i], l));
                     }
                 }
@@ -515,7 +585,7 @@ pub fn check_samples(
             ),
         ] {
             if let Some(l) = limit {
-                if value > l {
+                if value > l * ROUNDING {
                     return Err(violation(kind, None, smp.t, value, l));
                 }
             }
@@ -523,6 +593,10 @@ pub fn check_samples(
     }
     Ok(())
 }
+
+/// What a sample may exceed a limit by, relatively: rounding of a motion that runs exactly at
+/// the limit (a law without margin, [`PathConstraints::constant`]).
+const ROUNDING: f64 = 1.0 + 1e-12;
 
 /// The static name of a limit kind, for [`Error::LimitViolation`].
 fn kind_name(kind: LimitKind) -> &'static str {

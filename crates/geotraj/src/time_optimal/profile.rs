@@ -12,6 +12,7 @@
 //! `(sqrt(x_{i+1}) - sqrt(x_i)) / u_i`, also valid for `u_i = 0`); otherwise the time where
 //! `s = s_{i+1}` is found by Newton's method from that value (`s_d > 0` on such a segment).
 
+use super::jerk::JerkLimitedLaw;
 use crate::limits::LimitKind;
 use crate::time_law::Phase;
 
@@ -49,6 +50,9 @@ pub struct Profile {
     pub margin: f64,
     /// `k_i = d s_dd / ds` on `[s_i, s_{i+1}]` (1/s^2): `s_dd = u_i + k_i (s - s_mid)`.
     pub slope: Vec<f64>,
+    /// With jerk limits: the jerk-limited law the motion follows (then `x`, `u` and `t` are
+    /// its values at the grid points and segment middles, for reports; `slope` is 0).
+    pub jerk_limited: Option<JerkLimitedLaw>,
 }
 
 /// `(S, C, D)` at `tau` for `s_dd' = k s_d`-motion (see the module documentation).
@@ -147,7 +151,60 @@ impl Profile {
             binding,
             margin,
             slope,
+            jerk_limited: None,
         })
+    }
+
+    /// The profile of a jerk-limited law on the grid `s`: the time at each grid point (by
+    /// bisection of the increasing `s(t)`), `x` there, `u` at each segment's middle in time,
+    /// and as binding limit the one that sets the bound of the double-S phase there (jerk on
+    /// the jerk phases, acceleration on the plateaus, speed on the cruise).
+    pub(crate) fn from_jerk_limited(s: Vec<f64>, law: JerkLimitedLaw, margin: f64) -> Profile {
+        let d = law.double_s;
+        let total = d.duration();
+        let time_at = |target: f64| {
+            let (mut lo, mut hi) = (0.0, total);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if d.state(mid).p < target {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+                if hi - lo <= 1e-15 * total {
+                    break;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        let n = s.len() - 1;
+        let mut t: Vec<f64> = s.iter().map(|&si| time_at(si)).collect();
+        t[0] = 0.0;
+        t[n] = total;
+        let x = t.iter().map(|&ti| d.state(ti).v.powi(2)).collect();
+        let mut u = Vec::with_capacity(n);
+        let mut binding = Vec::with_capacity(n);
+        for i in 0..n {
+            let st = d.state(0.5 * (t[i] + t[i + 1]));
+            u.push(st.a);
+            binding.push(if st.j != 0.0 {
+                law.jerk_limit
+            } else if st.a != 0.0 {
+                law.acceleration_limit
+            } else {
+                law.speed_limit
+            });
+        }
+        Profile {
+            s,
+            x,
+            u,
+            t,
+            binding,
+            margin,
+            slope: vec![0.0; n],
+            jerk_limited: Some(law),
+        }
     }
 
     /// The duration `T` (s).
@@ -159,13 +216,23 @@ impl Profile {
     /// rest at `s = 1`. The third derivative is `k_i s_d` inside a segment (0 on a first-order
     /// grid) and has steps at the grid points.
     pub fn phase(&self, t: f64) -> Phase {
+        if let Some(law) = &self.jerk_limited {
+            let st = law.double_s.state(t);
+            return Phase {
+                s: st.p.clamp(0.0, 1.0),
+                ds: st.v,
+                dds: st.a,
+                ddds: st.j,
+            };
+        }
         let duration = self.duration();
         if t >= duration {
             return Phase {
                 s: 1.0,
                 ds: 0.0,
                 dds: self.u.last().expect("one segment")
-                    + 0.5 * self.slope.last().expect("one segment")
+                    + 0.5
+                        * self.slope.last().expect("one segment")
                         * (1.0 - self.s[self.s.len() - 2]),
                 ddds: 0.0,
             };
@@ -178,7 +245,10 @@ impl Profile {
             .min(self.u.len() - 1);
         let tau = t - self.t[i];
         let k = self.slope[i];
-        let (v0, z0) = (self.x[i].sqrt(), self.u[i] - 0.5 * k * (self.s[i + 1] - self.s[i]));
+        let (v0, z0) = (
+            self.x[i].sqrt(),
+            self.u[i] - 0.5 * k * (self.s[i + 1] - self.s[i]),
+        );
         let (sh, ch, d) = hyperbolic(k, tau);
         let ds = (v0 * ch + z0 * sh).max(0.0);
         Phase {
