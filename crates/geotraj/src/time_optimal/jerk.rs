@@ -101,7 +101,7 @@ pub(crate) fn jerk_limited_law(table: &PathTable, margin: f64) -> Option<JerkLim
                 }
             });
     let a0 = max_acceleration(table, 0.0, limit).0;
-    if !(a0 > 0.0) {
+    if a0.is_nan() || a0 <= 0.0 {
         return None;
     }
     let mut v_max = limit * x_max.sqrt();
@@ -146,7 +146,7 @@ pub(crate) fn jerk_limited_law(table: &PathTable, margin: f64) -> Option<JerkLim
         let (j, j_source) = max_jerk(table, v, a, limit);
         // (Without a jerk bound on a moving joint, J is only kept finite.)
         let j = j.min(1e6 * a);
-        if !(j > 0.0) {
+        if j.is_nan() || j <= 0.0 {
             return None;
         }
         let law = DoubleS::new(1.0, v, a, j);
