@@ -16,8 +16,9 @@ pub struct LimitArgs {
     /// Joint acceleration limit (rad/s^2 or m/s^2): one value or one per joint.
     #[arg(long, allow_hyphen_values = true)]
     pub max_acceleration: Option<String>,
-    /// Joint jerk limit (rad/s^3): one value or one per joint (not supported by the optimal
-    /// law yet: an error).
+    /// Joint jerk limit (rad/s^3): one value or one per joint; the optimal law is then
+    /// jerk-limited (a double-S along the path, not the jerk-limited optimum: see
+    /// docs/time-optimal.md).
     #[arg(long, allow_hyphen_values = true)]
     pub max_jerk: Option<String>,
     /// Joint torque limit (N m or N), with gravity: one value or one per joint.
@@ -115,14 +116,6 @@ impl LimitArgs {
             };
             CliError::argument(flag_of(kind), e.to_string())
         })?;
-        if own.has_jerk() {
-            return Err(CliError::argument(
-                "--max-jerk",
-                "jerk limits are not supported by --time-law optimal yet (the law is \
-                 time-optimal under velocity, acceleration, torque and tool limits, without a \
-                 jerk bound); leave --max-jerk out",
-            ));
-        }
         Ok(own)
     }
 }

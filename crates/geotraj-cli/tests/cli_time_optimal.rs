@@ -79,6 +79,54 @@ fn plan_optimal_is_at_rest_at_both_ends_within_the_limits_and_names_the_binding_
 }
 
 #[test]
+fn plan_optimal_with_a_jerk_limit_holds_it_and_ends_at_rest() {
+    let out = geotraj(&[
+        "plan",
+        "--robot",
+        "rs06l",
+        "--from",
+        FROM,
+        "--to",
+        TO,
+        "--time-law",
+        "optimal",
+        "--max-velocity",
+        "1",
+        "--max-acceleration",
+        "2",
+        "--max-jerk",
+        "10",
+        "--rate",
+        "500",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(out.status.success(), "{stderr}");
+    let rows = rows(&String::from_utf8(out.stdout).unwrap());
+    for r in [&rows[0], rows.last().unwrap()] {
+        assert!(
+            r[7..19].iter().all(|v| v.abs() < 1e-9),
+            "not at rest: {r:?}"
+        );
+    }
+    let peak = rows
+        .iter()
+        .flat_map(|r| r[19..25].iter().map(|v| v.abs()))
+        .fold(0.0, f64::max);
+    assert!(
+        peak <= 10.0 * (1.0 + 1e-9) && peak > 1.0,
+        "peak jerk {peak}"
+    );
+    for r in &rows {
+        for j in 0..6 {
+            assert!(
+                r[7 + j].abs() <= 1.0 + 1e-9 && r[13 + j].abs() <= 2.0 + 1e-9,
+                "{r:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn compare_optimal_runs_the_geodesic_and_the_joint_line_under_the_same_limits() {
     let dir = temp_dir("cli_time_optimal_compare");
     let out = geotraj(&[

@@ -16,8 +16,9 @@
 //!
 //! For a given `V`, `A_max(V)` is the smallest bound over the points, and for given `V, A`,
 //! `J_max(V, A)`; the duration of the double-S falls as each of `V, A, J` grows, so the search
-//! is over `V = lambda V_max` and `A = mu A_max(V)` with `J = J_max(V, A)`: a grid of
-//! `(lambda, mu)` in `(0, 1]^2` that includes `(1, 1)`, refined twice around its best point. On
+//! is over `V = lambda V_max` and `A = mu A_max(V)` with `J = J_max(V, A)`: a 16 x 8 grid of
+//! `(lambda, mu)` in `(0, 1]^2` that includes `(1, 1)`, refined three times around its best
+//! point. On
 //! a path whose coefficients are constant (a straight joint line, joint limits only) the
 //! bounds do not depend on each other, `(1, 1)` is the optimum and the law is the one-joint
 //! double-S of the joint that moves most, exactly.
@@ -48,18 +49,20 @@ pub struct JerkLimitedLaw {
 fn max_acceleration(table: &PathTable, v2: f64, limit: f64) -> (f64, Source) {
     let mut best = (f64::INFINITY, (LimitKind::Acceleration, None));
     let m = table.table.len();
-    for (k, b) in table.bounds.iter().enumerate() {
-        let rest = limit - (b.b * v2 + b.c).abs().max(b.c.abs());
-        let a = b.a.abs();
-        let value = if rest < 0.0 {
-            0.0
-        } else if a > 0.0 {
-            rest / a
-        } else {
-            continue;
-        };
-        if value < best.0 {
-            best = (value, table.table[k % m].1);
+    if m == 0 {
+        return best;
+    }
+    for point in table.bounds.chunks_exact(m) {
+        for (b, (_, source)) in point.iter().zip(&table.table) {
+            let rest = limit - (b.b * v2 + b.c).abs().max(b.c.abs());
+            let a = b.a.abs();
+            // value = rest / a < best, without the division where it cannot be.
+            if rest < best.0 * a || rest < 0.0 {
+                let value = if rest < 0.0 { 0.0 } else { rest / a };
+                if value < best.0 {
+                    best = (value, *source);
+                }
+            }
         }
     }
     best
@@ -69,17 +72,20 @@ fn max_acceleration(table: &PathTable, v2: f64, limit: f64) -> (f64, Source) {
 fn max_jerk(table: &PathTable, v: f64, a: f64, limit: f64) -> (f64, Source) {
     let mut best = (f64::INFINITY, (LimitKind::Jerk, None));
     let m = table.jerk_sources.len();
-    for (k, r) in table.jerks.iter().enumerate() {
-        let rest = limit - 3.0 * r[1] * v * a - r[2] * v * v * v;
-        let value = if rest < 0.0 {
-            0.0
-        } else if r[0] > 0.0 {
-            rest / r[0]
-        } else {
-            continue;
-        };
-        if value < best.0 {
-            best = (value, table.jerk_sources[k % m]);
+    if m == 0 {
+        return best;
+    }
+    let (va, v3) = (3.0 * v * a, v * v * v);
+    for point in table.jerks.chunks_exact(m) {
+        for (r, source) in point.iter().zip(&table.jerk_sources) {
+            let rest = limit - r[1] * va - r[2] * v3;
+            // value = rest / r[0] < best, without the division where it cannot be.
+            if rest < best.0 * r[0] || rest < 0.0 {
+                let value = if rest < 0.0 { 0.0 } else { rest / r[0] };
+                if value < best.0 {
+                    best = (value, *source);
+                }
+            }
         }
     }
     best
@@ -136,44 +142,50 @@ pub(crate) fn jerk_limited_law(table: &PathTable, margin: f64) -> Option<JerkLim
         }
         v_max = v;
     }
-    let evaluate = |lambda: f64, mu: f64| -> Option<(f64, JerkLimitedLaw)> {
+    // A_max depends on V only: one evaluation per lambda, kept.
+    let mut accelerations: Vec<(f64, (f64, Source))> = Vec::new();
+    let mut a_at = |lambda: f64| -> (f64, Source) {
+        if let Some((_, a)) = accelerations.iter().find(|(l, _)| *l == lambda) {
+            return *a;
+        }
         let v = lambda * v_max;
-        let (a_full, a_source) = max_acceleration(table, v * v, limit);
-        let a = mu * a_full;
-        if !(v > 0.0 && a > 0.0 && a.is_finite()) {
-            return None;
-        }
-        let (j, j_source) = max_jerk(table, v, a, limit);
-        // (Without a jerk bound on a moving joint, J is only kept finite.)
-        let j = j.min(1e6 * a);
-        if j.is_nan() || j <= 0.0 {
-            return None;
-        }
-        let law = DoubleS::new(1.0, v, a, j);
-        Some((
-            law.duration(),
-            JerkLimitedLaw {
-                double_s: law,
-                max_speed: v,
-                max_acceleration: a,
-                speed_limit: speed_source,
-                acceleration_limit: if mu == 1.0 { a_source } else { j_source },
-                jerk_limit: j_source,
-            },
-        ))
+        let a = max_acceleration(table, v * v, limit);
+        accelerations.push((lambda, a));
+        a
     };
     let mut best: Option<(f64, JerkLimitedLaw, f64, f64)> = None;
-    let consider = |lambda: f64, mu: f64, best: &mut Option<(f64, JerkLimitedLaw, f64, f64)>| {
-        if !(lambda > 0.0 && lambda <= 1.0 && mu > 0.0 && mu <= 1.0) {
-            return;
-        }
-        if let Some((t, law)) = evaluate(lambda, mu) {
+    let mut consider =
+        |lambda: f64, mu: f64, best: &mut Option<(f64, JerkLimitedLaw, f64, f64)>| {
+            if !(lambda > 0.0 && lambda <= 1.0 && mu > 0.0 && mu <= 1.0) {
+                return;
+            }
+            let v = lambda * v_max;
+            let (a_full, a_source) = a_at(lambda);
+            let a = mu * a_full;
+            if !(v > 0.0 && a > 0.0 && a.is_finite()) {
+                return;
+            }
+            let (j, j_source) = max_jerk(table, v, a, limit);
+            // (Without a jerk bound on a moving joint, J is only kept finite.)
+            let j = j.min(1e6 * a);
+            if j.is_nan() || j <= 0.0 {
+                return;
+            }
+            let law = DoubleS::new(1.0, v, a, j);
+            let t = law.duration();
             if best.as_ref().is_none_or(|b| t < b.0) {
+                let law = JerkLimitedLaw {
+                    double_s: law,
+                    max_speed: v,
+                    max_acceleration: a,
+                    speed_limit: speed_source,
+                    acceleration_limit: if mu == 1.0 { a_source } else { j_source },
+                    jerk_limit: j_source,
+                };
                 *best = Some((t, law, lambda, mu));
             }
-        }
-    };
-    let (nl, nm) = (24, 12);
+        };
+    let (nl, nm) = (16, 8);
     for i in 1..=nl {
         for k in 1..=nm {
             consider(i as f64 / nl as f64, k as f64 / nm as f64, &mut best);

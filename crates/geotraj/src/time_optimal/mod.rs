@@ -17,8 +17,13 @@
 //!
 //! Zero-inertia directions (a joint with `q'_i = 0`) give constraints without `u`, which the
 //! linear programs take as they are; near a singularity `|q'|` grows and the speed bound
-//! `x <= (v_i / q'_i)^2` falls, so the law slows down instead of failing. Jerk limits are not
-//! supported yet ([`crate::LimitsError::Unsupported`]).
+//! `x <= (v_i / q'_i)^2` falls, so the law slows down instead of failing.
+//!
+//! The grid is second order by default: the path acceleration varies linearly along each
+//! segment with a slope from a solve on every other grid point, which keeps every constraint
+//! linear in `(u_i, x_i)` (docs/time-optimal.md). With jerk limits the law is a double-S in
+//! `s` whose bounds hold every limit along the whole path ([`JerkLimitedLaw`]): jerk-limited,
+//! exact on paths with constant coefficients, not the jerk-limited optimum elsewhere.
 
 mod constraints;
 mod double_s;
@@ -105,8 +110,7 @@ impl TimeOptimalOptions {
 }
 
 /// Checks limits for the time-optimal law on `robot`: valid values, an acceleration or torque
-/// limit on every joint, mass properties for torque limits, no jerk limit (not supported
-/// yet).
+/// limit on every joint, mass properties for torque limits.
 pub fn check_limits_for_time_optimal(robot: &Robot, limits: &Limits) -> Result<(), Error> {
     limits.validate(robot.dof())?;
     limits.require_acceleration_or_torque(robot)?;
@@ -453,8 +457,7 @@ fn positive_inside(h: f64, solution: &reachability::GridSolution, i: usize, k: f
 /// `options.margin` (no check of the samples; [`time_optimal_trajectory`] adds it).
 ///
 /// Errors: invalid limits or options, a joint with neither an acceleration nor a torque limit
-/// ([`LimitsError::NoAccelerationOrTorque`]), a jerk limit ([`LimitsError::Unsupported`]),
-/// and [`Error::InfeasibleLimits`] where no motion meets the limits (naming the limit, the
+/// ([`LimitsError::NoAccelerationOrTorque`]), and [`Error::InfeasibleLimits`] where no motion meets the limits (naming the limit, the
 /// joint, the path position and the numbers).
 pub fn time_optimal_profile(
     robot: &Robot,

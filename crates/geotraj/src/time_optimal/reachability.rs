@@ -9,10 +9,11 @@
 //!
 //! Constraints on segment `i` are imposed with that segment's `u_i` at three points: `s_i`
 //! (with `x_i`), the midpoint (with `x_i + h u_i`) and `s_{i+1}` (with `x_{i+1}`), each linear
-//! in `(u_i, x_i)`. This is TOPP-RA's first-order interpolation scheme with a midpoint added:
-//! the motion actually output on the segment (constant `u_i`, `x` linear in `s`) then meets
-//! every limit at both ends and in the middle, and in between up to `O(h^2)`, which the
-//! margin covers (see [`super::TimeOptimalOptions::margin`]).
+//! in `(u_i, x_i)`. This is TOPP-RA's first-order interpolation scheme with a midpoint added,
+//! and with an optional known slope of `u` along the segment ([`segment_motion`]): the
+//! motion actually output on the segment then meets every limit at both ends and in the
+//! middle, and in between up to `O(h^2)`, which the margin covers (see
+//! [`super::TimeOptimalOptions::margin`]).
 
 use super::constraints::{PointConstraints, Source};
 use super::lp::{add_half_plane, feasible_x, u_range, Line, Stage};
