@@ -155,9 +155,9 @@ fn singularity_message(error: &geotraj::Error, t: f64) -> String {
     let hint = if *regularized {
         "raise --lambda to bound the joint speed more tightly"
     } else {
-        "the pose metric needs unbounded joint speed there: use --metric auto (the least \
-         regularization pose+lambda*joint within the velocity limits, else the joint geodesic) \
-         or --metric joint"
+        "the pose metric needs unbounded joint speed there: use --metric pose+joint \
+         (joint-term weight --lambda), or --metric auto to let the planner choose the least \
+         regularization within the velocity limits"
     };
     format!(
         "{path} comes within {} of a {kind} singularity at t = {t:.3} s (path parameter \
