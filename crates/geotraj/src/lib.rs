@@ -31,6 +31,8 @@
 //! - [`goal::solve_to_pose`]: the shortest geodesic to a tool pose over every IK branch.
 //! - [`time_law`] and [`trajectory::sample_trajectory`]: the path in time, with joint and tool
 //!   derivatives; [`trajectory::check_limits`], [`trajectory::cartesian_deviation`].
+//! - [`program`]: motion programs (lines, joint moves, arcs, blended corners) as one
+//!   trajectory, from a TOML text ([`program::Program::from_toml`], [`program::run_program`]).
 //! - [`baselines`]: joint-space linear and quintic interpolation and the Cartesian line with
 //!   IK, for comparison; [`paper`]: the paper's tables.
 //!
@@ -56,6 +58,7 @@ pub mod metric;
 pub mod paper;
 pub mod planner;
 pub mod pose;
+pub mod program;
 pub mod robot;
 pub mod text;
 pub mod time_law;

@@ -4,12 +4,14 @@ mod attempt;
 pub(crate) mod ik;
 mod limits;
 mod pose;
+mod program;
 mod text;
 
 pub use attempt::{Attempt, AttemptFailure};
 pub use ik::{IkError, LimitViolation, ReachSide};
 pub use limits::LimitsError;
 pub use pose::PoseError;
+pub use program::ProgramError;
 pub use text::{PoseTextError, ValuesError};
 
 use crate::branch::{Branch, Singularities, SingularityKind};
@@ -591,6 +593,9 @@ pub enum Error {
         /// Why its geodesic failed.
         error: Box<Error>,
     },
+    /// A motion program that cannot be run ([`crate::program`]).
+    #[error(transparent)]
+    Program(#[from] Box<ProgramError>),
 }
 
 /// Why inverse kinematics along a Cartesian line stopped.

@@ -34,7 +34,8 @@ use crate::limits::{LimitKind, Limits};
 use crate::metric::Metric;
 use crate::robot::Robot;
 use crate::trajectory::{assemble, PathInterpolant, SamplingOptions, Trajectory};
-use constraints::{point_constraints, ConstraintLists, PointConstraints};
+pub(crate) use constraints::{point_constraints, ConstraintLists};
+use constraints::PointConstraints;
 use nalgebra::Vector3;
 
 /// How the time-optimal law is computed.
@@ -113,7 +114,7 @@ pub fn check_limits_for_time_optimal(robot: &Robot, limits: &Limits) -> Result<(
 }
 
 /// The constraints at every grid point and segment midpoint of the path.
-struct PathConstraints {
+pub(crate) struct PathConstraints {
     s: Vec<f64>,
     h: f64,
     /// `2N + 1` points: grid point `i` at index `2i`, the midpoint of segment `i` at `2i + 1`;
@@ -130,13 +131,23 @@ impl PathConstraints {
         path: &PathInterpolant,
         options: &TimeOptimalOptions,
     ) -> Result<PathConstraints, Error> {
-        let n = options.segments;
+        PathConstraints::along(options.segments, &mut |s, lists| {
+            point_constraints(robot, limits, options.gravity, &path.point(s)?, lists)
+        })
+    }
+
+    /// The constraints of a path on `n` uniform segments of `s in [0, 1]`, each point's written
+    /// by `constrain(s, lists)` (the same number of bounds at every point).
+    pub(crate) fn along(
+        n: usize,
+        constrain: &mut dyn FnMut(f64, &mut ConstraintLists) -> Result<(), Error>,
+    ) -> Result<PathConstraints, Error> {
         let h = 1.0 / n as f64;
         let s: Vec<f64> = (0..=n).map(|i| i as f64 * h).collect();
         let mut lists = ConstraintLists::default();
         for k in 0..=2 * n {
             let sk = if k == 2 * n { 1.0 } else { k as f64 * 0.5 * h };
-            point_constraints(robot, limits, options.gravity, &path.point(sk)?, &mut lists)?;
+            constrain(sk, &mut lists)?;
             if k == 0 {
                 lists.bounds.reserve(2 * n * lists.bounds.len());
                 lists.speeds.reserve(2 * n * lists.speeds.len());
@@ -169,7 +180,7 @@ impl PathConstraints {
     }
 
     /// Reachability analysis with the limits tightened by `margin`.
-    fn profile(&self, robot: &Robot, margin: f64) -> Result<Profile, Error> {
+    pub(crate) fn profile(&self, robot: &Robot, margin: f64) -> Result<Profile, Error> {
         let n = self.s.len() - 1;
         let x_max = |i: usize| {
             [

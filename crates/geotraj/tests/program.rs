@@ -1,0 +1,179 @@
+//! Motion programs: targets reached at rest, lines on their lines, joint moves on their joint
+//! lines, arcs on their circles, blends inside their spheres and continuous, limits held, and
+//! every malformed program an error naming its move.
+
+use geotraj::error::ProgramError;
+use geotraj::kinematics::forward_kinematics;
+use geotraj::paper::{TABLE3_GOAL, TABLE3_START};
+use geotraj::program::{run_program, Program, ProgramOptions, ProgramRun};
+use geotraj::robot::builtin::rs06l;
+use geotraj::trajectory::TrajectorySample;
+use geotraj::{Error, Robot};
+use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+
+const Q2: [f64; 6] = [-1.1, -0.2, -1.7, 0.2, -0.7, -0.4];
+const Q3: [f64; 6] = [-0.9, -0.45, -2.0, 0.1, -0.5, -0.3];
+const Q4: [f64; 6] = [-1.25, -0.35, -1.75, 0.0, -0.6, -0.6];
+
+fn list(q: &[f64]) -> String {
+    format!(
+        "[{}]",
+        q.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", ")
+    )
+}
+
+/// `to_pose = [...]` of the tool pose at `q`.
+fn pose_of(robot: &Robot, q: &[f64]) -> String {
+    let t = forward_kinematics(robot, q);
+    let r = UnitQuaternion::from_rotation_matrix(&t.rotation);
+    let p = t.translation.vector;
+    list(&[p.x, p.y, p.z, r.i, r.j, r.k, r.w])
+}
+
+fn tool(robot: &Robot, q: &[f64]) -> Vector3<f64> {
+    forward_kinematics(robot, q).translation.vector
+}
+
+fn run(text: &str) -> Result<ProgramRun, Error> {
+    run_program(&rs06l(), &Program::from_toml(text)?, &ProgramOptions::default())
+}
+
+fn program_error(text: &str) -> ProgramError {
+    match run(text) {
+        Err(Error::Program(p)) => *p,
+        Err(e) => panic!("not a program error: {e}"),
+        Ok(_) => panic!("the program ran"),
+    }
+}
+
+const LIMITS: &str = "[limits]\nmax_velocity = 1.0\nmax_acceleration = 2.0\n";
+
+/// Four moves: a line to a pose, a joint move to joints, a line to joints, a joint move to a
+/// pose; every corner blended with `blend` (the last stops).
+fn four_moves(robot: &Robot, blend: f64) -> String {
+    format!(
+        "start = {}\n{LIMITS}\
+         [[move]]\nkind = \"line\"\nto_pose = {}\nblend = {blend}\n\
+         [[move]]\nkind = \"joint\"\nto = {}\nblend = {blend}\n\
+         [[move]]\nkind = \"line\"\nto = {}\nblend = {blend}\n\
+         [[move]]\nkind = \"joint\"\nto_pose = {}\n",
+        list(&TABLE3_START),
+        pose_of(robot, &TABLE3_GOAL),
+        list(&Q2),
+        list(&Q3),
+        pose_of(robot, &Q4),
+    )
+}
+
+/// Distance of `p` from the segment `a`-`b`.
+fn line_distance(p: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+    let d = b - a;
+    let t = ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+    (p - (a + t * d)).norm()
+}
+
+/// Distance of `q` from the joint-space segment `a`-`b` (the joint metric's geodesic).
+fn joint_line_distance(q: &[f64], a: &[f64], b: &[f64]) -> f64 {
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| y - x).collect();
+    let dd: f64 = d.iter().map(|x| x * x).sum();
+    let t = (q.iter().zip(a).zip(&d).map(|((q, a), d)| (q - a) * d).sum::<f64>() / dd)
+        .clamp(0.0, 1.0);
+    q.iter()
+        .zip(a)
+        .zip(&d)
+        .map(|((q, a), d)| (q - a - t * d).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Lines on their lines and joint moves on their joint lines, for every sample labelled with
+/// a move; returns the worst distances (m, rad).
+fn geodesic_deviation(robot: &Robot, run: &ProgramRun) -> (f64, f64) {
+    let (mut line, mut joint) = (0.0f64, 0.0f64);
+    for (smp, &label) in run.trajectory.samples.iter().zip(&run.sample_moves) {
+        if label < 1 {
+            continue;
+        }
+        let m = &run.moves[label as usize - 1];
+        match m.kind {
+            geotraj::program::MoveKind::Line => {
+                let d = line_distance(
+                    &smp.tool.position,
+                    &tool(robot, &m.start),
+                    &tool(robot, &m.end),
+                );
+                line = line.max(d);
+            }
+            geotraj::program::MoveKind::Joint => {
+                joint = joint.max(joint_line_distance(&smp.q, &m.start, &m.end));
+            }
+            geotraj::program::MoveKind::Arc => {}
+        }
+    }
+    (line, joint)
+}
+
+/// The largest jump of velocity and acceleration between consecutive samples, each relative
+/// to the bound `limit x dt + 1e-9` (a value above 1 breaks continuity).
+fn jumps(samples: &[TrajectorySample], a_max: f64, j_max: f64) -> (f64, f64) {
+    let (mut v, mut a) = (0.0f64, 0.0f64);
+    for w in samples.windows(2) {
+        let dt = w[1].t - w[0].t;
+        for i in 0..w[0].q.len() {
+            v = v.max((w[1].qd[i] - w[0].qd[i]).abs() / (a_max * dt + 1e-9));
+            a = a.max((w[1].qdd[i] - w[0].qdd[i]).abs() / (j_max * dt + 1e-9));
+        }
+    }
+    (v, a)
+}
+
+#[test]
+fn without_blends_every_target_is_reached_at_rest_on_straight_lines() {
+    let robot = rs06l();
+    let run = run(&four_moves(&robot, 0.0)).unwrap();
+    assert_eq!(run.stops.len(), 5);
+    assert!(run.blends.is_empty());
+    // The stops are samples: there the arm is at rest at the move's target.
+    let targets = [
+        tool(&robot, &TABLE3_GOAL),
+        tool(&robot, &Q2),
+        tool(&robot, &Q3),
+        tool(&robot, &Q4),
+    ];
+    for (k, &t) in run.stops[1..].iter().enumerate() {
+        let smp = run
+            .trajectory
+            .samples
+            .iter()
+            .find(|s| s.t == t)
+            .expect("a sample at every stop");
+        assert!(smp.qd.max_abs() < 1e-12, "move {} not at rest", k + 1);
+        assert!(
+            (smp.tool.position - targets[k]).norm() < 1e-10,
+            "move {}: {:e}",
+            k + 1,
+            (smp.tool.position - targets[k]).norm()
+        );
+        let target = forward_kinematics(&robot, &[TABLE3_GOAL, Q2, Q3, Q4][k]);
+        let r = (smp.tool.rotation - target.rotation.matrix()).norm();
+        assert!(r < 1e-10, "move {}: rotation off by {r:e}", k + 1);
+    }
+    // Joint targets exactly.
+    let smp = |t: f64| run.trajectory.samples.iter().find(|s| s.t == t).unwrap();
+    for (k, q) in [(2, Q2), (3, Q3)] {
+        let s = smp(run.stops[k]);
+        for i in 0..6 {
+            assert!((s.q[i] - q[i]).abs() < 1e-10, "move {k} joint {i}");
+        }
+    }
+    let (line, joint) = geodesic_deviation(&robot, &run);
+    assert!(line < 1e-9, "line deviation {line:e} m");
+    assert!(joint < 1e-9, "joint-line deviation {joint:e} rad");
+    // Every sample labelled with a move, the labels in order.
+    assert!(run.sample_moves.iter().all(|&m| (1..=4).contains(&m)));
+    assert!(run.sample_moves.windows(2).all(|w| w[0] <= w[1]));
+    // Limits held.
+    for smp in &run.trajectory.samples {
+        assert!(smp.qd.max_abs() <= 1.0 && smp.qdd.max_abs() <= 2.0);
+    }
+}
