@@ -177,3 +177,91 @@ fn without_blends_every_target_is_reached_at_rest_on_straight_lines() {
         assert!(smp.qd.max_abs() <= 1.0 && smp.qdd.max_abs() <= 2.0);
     }
 }
+
+#[test]
+fn with_blends_the_moves_stay_on_their_geodesics_and_the_blends_in_their_spheres() {
+    let robot = rs06l();
+    let blend = 0.01;
+    let run = run(&four_moves(&robot, blend)).unwrap();
+    assert_eq!(run.blends.len(), 3);
+    assert_eq!(run.stops.len(), 2, "the arm stops only at the start and the end");
+    let (line, joint) = geodesic_deviation(&robot, &run);
+    assert!(line < 1e-9, "line deviation {line:e} m");
+    assert!(joint < 1e-9, "joint-line deviation {joint:e} rad");
+    // Inside a blend the tool stays within the radius of its corner; outside every sphere.
+    for (smp, &label) in run.trajectory.samples.iter().zip(&run.sample_moves) {
+        let nearest = run
+            .blends
+            .iter()
+            .map(|b| (smp.tool.position - Vector3::from(b.corner)).norm())
+            .fold(f64::INFINITY, f64::min);
+        if label == -1 {
+            assert!(nearest <= blend * (1.0 + 1e-9), "{nearest} at t = {}", smp.t);
+            // Never at rest inside a blend.
+            assert!(smp.qd.max_abs() > 1e-6, "stopped in a blend at t = {}", smp.t);
+        } else {
+            assert!(nearest >= blend * (1.0 - 1e-9), "{nearest} at t = {}", smp.t);
+        }
+    }
+    // Continuous velocity: no jump larger than a_max dt; every limit held.
+    let (v, _) = jumps(&run.trajectory.samples, 2.0, f64::INFINITY);
+    assert!(v <= 1.0, "velocity jump {v} x (a_max dt + 1e-9)");
+    for smp in &run.trajectory.samples {
+        assert!(smp.qd.max_abs() <= 1.0 && smp.qdd.max_abs() <= 2.0);
+    }
+    // Blending is faster than stopping at every corner.
+    let stopped = run_program(
+        &robot,
+        &Program::from_toml(&four_moves(&robot, 0.0)).unwrap(),
+        &ProgramOptions::default(),
+    )
+    .unwrap();
+    assert!(run.trajectory.duration < stopped.trajectory.duration);
+}
+
+#[test]
+fn a_duration_law_with_blends_is_continuous_in_acceleration() {
+    let robot = rs06l();
+    let text = four_moves(&robot, 0.01)
+        .replace(LIMITS, "time_law = \"quintic\"\n")
+        .replace("kind = ", "duration = 1.5\nkind = ");
+    let run = run(&text).unwrap();
+    assert!((run.trajectory.duration - 6.0).abs() < 1e-12);
+    let samples = &run.trajectory.samples;
+    let jerk = samples.iter().map(|s| s.qddd.max_abs()).fold(0.0, f64::max);
+    // The largest acceleration between samples is at most the largest at the samples plus
+    // jerk x dt.
+    let accel = samples.iter().map(|s| s.qdd.max_abs()).fold(0.0, f64::max) + jerk * 1e-3;
+    let (v, a) = jumps(samples, accel, jerk);
+    assert!(v <= 1.0, "velocity jump {v}");
+    assert!(a <= 1.0, "acceleration jump {a} x (max jerk dt + 1e-9)");
+    let (line, joint) = geodesic_deviation(&robot, &run);
+    assert!(line < 1e-9 && joint < 1e-9, "{line:e} {joint:e}");
+    // At rest at both ends, with zero acceleration (the quintic law).
+    for s in [&samples[0], samples.last().unwrap()] {
+        assert!(s.qd.max_abs() < 1e-12 && s.qdd.max_abs() < 1e-12);
+    }
+}
+
+#[test]
+fn blends_are_c2_in_path_terms_at_the_sphere_boundaries() {
+    // Under the duration law with the uniform law s = t / T inside a stretch, the joint
+    // velocity and acceleration are the path's derivatives times constants: a jump in the
+    // path's first or second derivative at a sphere boundary would show as a jump between
+    // consecutive samples much larger than the largest jerk times dt.
+    let robot = rs06l();
+    let text = four_moves(&robot, 0.01)
+        .replace(LIMITS, "time_law = \"uniform\"\n")
+        .replace("kind = ", "duration = 2.0\nkind = ");
+    let run = run(&text).unwrap();
+    let samples = &run.trajectory.samples;
+    let jerk = samples.iter().map(|s| s.qddd.max_abs()).fold(0.0, f64::max);
+    // The largest acceleration between samples is at most the largest at the samples plus
+    // jerk x dt.
+    let accel = samples.iter().map(|s| s.qdd.max_abs()).fold(0.0, f64::max) + jerk * 1e-3;
+    let (v, a) = jumps(samples, accel, jerk);
+    assert!(v <= 1.0 && a <= 1.0, "jumps {v} {a}");
+    // The moves outside the blends take their own durations: the first move's part before
+    // its sphere is traversed at its own uniform speed.
+    assert!((run.trajectory.duration - 8.0).abs() < 1e-12);
+}

@@ -65,6 +65,13 @@ use crate::trajectory::{
 use moves::plan_moves;
 use path::{joint_length, stretches, MovePaths, Stretch};
 
+/// The fewest grid segments of the time-optimal law on any piece of a stretch (a move's part
+/// or a blend).
+const MIN_SEGMENTS_PER_PIECE: usize = 100;
+
+/// The most grid segments of one stretch.
+const MAX_SEGMENTS: usize = 200_000;
+
 /// How a program is run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ProgramOptions {
@@ -198,8 +205,18 @@ fn stretch_law(
             .sum();
         return Ok(StretchLaw::Closed(law, duration));
     }
+    // The grid is uniform in sigma: every piece (a short blend too) gets at least
+    // MIN_SEGMENTS_PER_PIECE segments, so that the limits imposed at the grid points also hold
+    // between them where the path bends most.
     let count = stretch.last - stretch.first + 1;
-    let segments = (options.time_optimal.segments * count).min(1_000_000);
+    let shortest = stretch
+        .pieces
+        .iter()
+        .map(|p| p.length / stretch.total)
+        .fold(1.0, f64::min);
+    let segments = (options.time_optimal.segments * count)
+        .max((MIN_SEGMENTS_PER_PIECE as f64 / shortest).ceil() as usize)
+        .min(MAX_SEGMENTS);
     let gravity = options.time_optimal.gravity;
     let constraints = PathConstraints::along(segments, &mut |sigma, lists| {
         let p = stretch.point(robot, paths, sigma)?;
