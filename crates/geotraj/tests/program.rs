@@ -265,3 +265,172 @@ fn blends_are_c2_in_path_terms_at_the_sphere_boundaries() {
     // its sphere is traversed at its own uniform speed.
     assert!((run.trajectory.duration - 8.0).abs() < 1e-12);
 }
+
+/// The circle through three points, independently: the centre solves
+/// `(c - a).(b - a) = |b - a|^2 / 2`, `(c - a).(d - a) = |d - a|^2 / 2`, `(c - a).n = 0`.
+fn circle(a: Vector3<f64>, b: Vector3<f64>, d: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, f64) {
+    let (u, w) = (b - a, d - a);
+    let n = u.cross(&w).normalize();
+    let m = nalgebra::Matrix3::from_rows(&[u.transpose(), w.transpose(), n.transpose()]);
+    let rhs = Vector3::new(u.norm_squared() / 2.0, w.norm_squared() / 2.0, 0.0);
+    let c = a + m.lu().solve(&rhs).unwrap();
+    (c, n, (a - c).norm())
+}
+
+/// Runs a single arc from the paper's start through `via` to `end` with the start's
+/// orientation turned by `turn` (rad) about world z, and checks the tool on the circle, the
+/// orientation turning uniformly with the angle, and the target reached. Returns the angle
+/// swept (rad).
+fn check_arc(via: Vector3<f64>, end: Vector3<f64>, turn: f64) -> f64 {
+    let robot = rs06l();
+    let start = forward_kinematics(&robot, &TABLE3_START);
+    let p0 = start.translation.vector;
+    let r0 = start.rotation;
+    let r1 = Rotation3::from_axis_angle(&Vector3::z_axis(), turn) * r0;
+    let q1 = UnitQuaternion::from_rotation_matrix(&r1);
+    let text = format!(
+        "start = {}\n{LIMITS}[[move]]\nkind = \"arc\"\nvia = {}\nto_pose = {}\n",
+        list(&TABLE3_START),
+        list(via.as_slice()),
+        list(&[end.x, end.y, end.z, q1.i, q1.j, q1.k, q1.w]),
+    );
+    let run = run(&text).unwrap();
+    let (c, n, radius) = circle(p0, via, end);
+    let e1 = (p0 - c) / radius;
+    let e2 = n.cross(&e1);
+    let angle = |p: &Vector3<f64>| {
+        let d = p - c;
+        d.dot(&e2).atan2(d.dot(&e1)).rem_euclid(std::f64::consts::TAU)
+    };
+    let total = angle(&end);
+    let omega = (r0.inverse() * r1).scaled_axis();
+    let mut worst = (0.0f64, 0.0f64);
+    for smp in &run.trajectory.samples {
+        let d = smp.tool.position - c;
+        let off_plane = d.dot(&n);
+        let in_plane = (d - off_plane * n).norm() - radius;
+        worst.0 = worst.0.max(off_plane.hypot(in_plane));
+        let mut f = angle(&smp.tool.position) / total;
+        if f > 1.0 + 1e-6 {
+            f = 0.0; // just below angle 0 at the start
+        }
+        let expected = r0 * Rotation3::new(f * omega);
+        worst.1 = worst.1.max((smp.tool.rotation - expected.matrix()).norm());
+    }
+    assert!(worst.0 < 1e-9, "off the circle by {:e} m", worst.0);
+    assert!(worst.1 < 1e-9, "orientation off by {:e}", worst.1);
+    let last = run.trajectory.samples.last().unwrap();
+    assert!((last.tool.position - end).norm() < 1e-10);
+    assert!(last.qd.max_abs() < 1e-12);
+    assert!(run.sample_moves.iter().all(|&m| m == 1));
+    total
+}
+
+#[test]
+fn arcs_follow_their_circles_with_uniformly_turning_orientation() {
+    let robot = rs06l();
+    let p0 = tool(&robot, &TABLE3_START);
+    let r = 0.05;
+    let c = p0 - Vector3::new(r, 0.0, 0.0);
+    let on = |theta: f64| c + r * Vector3::new(theta.cos(), theta.sin(), 0.0);
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    let quarter = check_arc(on(FRAC_PI_4), on(FRAC_PI_2), 0.2);
+    assert!((quarter - FRAC_PI_2).abs() < 1e-9);
+    let half = check_arc(on(FRAC_PI_2), on(PI), -0.3);
+    assert!((half - PI).abs() < 1e-9);
+    // The paper's start and end, through a via point 3 cm off their line.
+    let p1 = tool(&robot, &TABLE3_GOAL);
+    let via = 0.5 * (p0 + p1) + Vector3::new(0.0, 0.0, 0.03);
+    check_arc(via, p1, 0.1);
+}
+
+#[test]
+fn an_arc_without_a_circle_is_an_error() {
+    let robot = rs06l();
+    let p0 = tool(&robot, &TABLE3_START);
+    let p1 = tool(&robot, &TABLE3_GOAL);
+    let text = |via: Vector3<f64>| {
+        format!(
+            "start = {}\n{LIMITS}[[move]]\nkind = \"joint\"\nto = {}\n[[move]]\nkind = \"arc\"\nvia = {}\nto = {}\n",
+            list(&TABLE3_GOAL),
+            list(&Q2),
+            list(via.as_slice()),
+            list(&TABLE3_GOAL),
+        )
+    };
+    let _ = (p0, p1);
+    let q2 = tool(&robot, &Q2);
+    // Collinear: the via point on the line from the start (Q2's tool) to the target.
+    let mid = 0.5 * (q2 + tool(&robot, &TABLE3_GOAL));
+    match program_error(&text(mid)) {
+        ProgramError::NoCircle { index: 2, why, .. } => assert_eq!(why, "are collinear"),
+        e => panic!("{e}"),
+    }
+    match program_error(&text(q2)) {
+        ProgramError::NoCircle { index: 2, why, .. } => {
+            assert_eq!(why, "has a via point equal to an end")
+        }
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn malformed_programs_name_the_move() {
+    let robot = rs06l();
+    let base = four_moves(&robot, 0.0);
+    // An unknown key in move 2.
+    let e = program_error(&base.replacen("kind = \"joint\"", "kind = \"joint\"\nspeed = 2", 1));
+    match &e {
+        ProgramError::Parse { index, message } => {
+            assert_eq!(*index, Some(2));
+            assert!(message.contains("speed"), "{message}");
+        }
+        e => panic!("{e}"),
+    }
+    assert!(e.to_string().starts_with("move 2: "), "{e}");
+    // A missing target in move 3.
+    let e = program_error(&base.replacen(&format!("to = {}\n", list(&Q3)), "", 1));
+    assert_eq!(e, ProgramError::MissingTarget { index: 3 });
+    // Both targets in move 2.
+    let both = base.replacen(
+        &format!("to = {}\n", list(&Q2)),
+        &format!("to = {}\nto_pose = {}\n", list(&Q2), pose_of(&robot, &Q2)),
+        1,
+    );
+    assert_eq!(program_error(&both), ProgramError::BothTargets { index: 2 });
+    // A blend on the last move.
+    let e = program_error(&format!("{base}blend = 0.01\n"));
+    assert_eq!(e, ProgramError::BlendOnLastMove { index: 4, radius: 0.01 });
+    // An unreachable pose in move 1.
+    let far = base.replacen(
+        &pose_of(&robot, &TABLE3_GOAL),
+        "[5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]",
+        1,
+    );
+    match program_error(&far) {
+        ProgramError::Move { index: 1, source } => {
+            assert!(matches!(*source, Error::Ik(_)), "{source}")
+        }
+        e => panic!("{e}"),
+    }
+    // Overlapping blends at the first two corners.
+    match program_error(&four_moves(&robot, 5.0)) {
+        ProgramError::BlendsOverlap {
+            first: 1,
+            second: 2,
+            ..
+        } => {}
+        e => panic!("{e}"),
+    }
+    // A blend larger than half of a move.
+    let large = base.replacen("blend = 0\n", "blend = 0.3\n", 1);
+    match program_error(&large) {
+        ProgramError::BlendTooLarge { index: 1, .. } => {}
+        e => panic!("{e}"),
+    }
+    // A duration under the optimal law.
+    match program_error(&base.replacen("kind = \"line\"", "kind = \"line\"\nduration = 2.0", 1)) {
+        ProgramError::Inconsistent { index: 1, .. } => {}
+        e => panic!("{e}"),
+    }
+}

@@ -112,10 +112,7 @@ impl ArcPath {
         // before the target.
         let angle = angle_of(p1);
         let rotation0 = Rotation3::from_matrix_unchecked(*start.rotation.matrix());
-        let omega = Rotation3::from_matrix_unchecked(
-            rotation0.matrix().transpose() * target.rotation.matrix(),
-        )
-        .scaled_axis();
+        let omega = rotation_vector(&(rotation0.matrix().transpose() * target.rotation.matrix()));
         let mut arc = ArcPath {
             center,
             radius,
@@ -174,8 +171,7 @@ impl ArcPath {
         for _ in 0..30 {
             let frames = chain_frames(robot, &q);
             let dp = p - frames.tool_position();
-            let dr = Rotation3::from_matrix_unchecked(r * frames.tool.rotation.matrix().transpose())
-                .scaled_axis();
+            let dr = rotation_vector(&(r * frames.tool.rotation.matrix().transpose()));
             let e = Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z);
             let dq = jacobian_matrix(&frames)
                 .lu()
@@ -184,7 +180,7 @@ impl ArcPath {
             for i in 0..6 {
                 q[i] += dq[i];
             }
-            if dp.norm() < 1e-14 && dr.norm() < 1e-14 && dq.amax() < 1e-13 {
+            if dp.norm() < 1e-13 && dr.norm() < 1e-13 {
                 return Ok(q);
             }
         }
@@ -257,4 +253,18 @@ fn jacobian_matrix(frames: &crate::kinematics::ChainFrames) -> Matrix6<f64> {
             jac.angular[c][r - 3]
         }
     })
+}
+
+/// The rotation vector `theta a` of a rotation matrix, from its quaternion `(w, v)` as
+/// `2 atan2(|v|, w) v / |v|`: accurate at small angles too (where `acos` of the trace loses
+/// half the digits).
+fn rotation_vector(m: &Matrix3<f64>) -> Vector3<f64> {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*m));
+    let (w, v) = (q.w, q.imag());
+    let (w, v) = if w < 0.0 { (-w, -v) } else { (w, v) };
+    let s = v.norm();
+    if s == 0.0 {
+        return Vector3::zeros();
+    }
+    v * (2.0 * s.atan2(w) / s)
 }
