@@ -370,6 +370,18 @@ enum Command {
     },
     /// List the built-in robots.
     Robots,
+    /// Run a motion program (docs/programs.md): line, joint and circular moves with blended
+    /// corners as one trajectory, with the move of each sample in a `move` column.
+    Run {
+        /// The program (TOML).
+        program: PathBuf,
+        /// Output file (.csv or .json); default: CSV on stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Sample rate (Hz).
+        #[arg(long, default_value_t = 1000.0)]
+        rate: f64,
+    },
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -381,6 +393,17 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Paper { out } => print(&commands::paper::run(&out)?),
         Command::Robots => print(&commands::robots::run()),
+        Command::Run { program, out, rate } => {
+            let rate = positive("--rate", rate)?;
+            let result = commands::run::run(&program, out.as_deref(), rate)?;
+            match result.stdout {
+                Some(csv) => {
+                    eprint!("{}", result.summary);
+                    print(&csv);
+                }
+                None => print(&result.summary),
+            }
+        }
         Command::Batch {
             jobs,
             out,

@@ -8,3 +8,4 @@ pub mod ik;
 pub mod paper;
 pub mod plan;
 pub mod robots;
+pub mod run;
