@@ -127,6 +127,16 @@ fn jumps(samples: &[TrajectorySample], a_max: f64, j_max: f64) -> (f64, f64) {
     (v, a)
 }
 
+/// The largest magnitude of `f` at the samples plus its largest change between two.
+fn peak(samples: &[TrajectorySample], f: impl Fn(&TrajectorySample) -> &geotraj::JointVector) -> f64 {
+    let at = samples.iter().map(|s| f(s).max_abs()).fold(0.0, f64::max);
+    let change = samples
+        .windows(2)
+        .map(|w| f(&w[1]).sub(f(&w[0])).max_abs())
+        .fold(0.0, f64::max);
+    at + change
+}
+
 #[test]
 fn without_blends_every_target_is_reached_at_rest_on_straight_lines() {
     let robot = rs06l();
@@ -228,10 +238,10 @@ fn a_duration_law_with_blends_is_continuous_in_acceleration() {
     let run = run(&text).unwrap();
     assert!((run.trajectory.duration - 6.0).abs() < 1e-12);
     let samples = &run.trajectory.samples;
-    let jerk = samples.iter().map(|s| s.qddd.max_abs()).fold(0.0, f64::max);
-    // The largest acceleration between samples is at most the largest at the samples plus
-    // jerk x dt.
-    let accel = samples.iter().map(|s| s.qdd.max_abs()).fold(0.0, f64::max) + jerk * 1e-3;
+    // The largest jerk and acceleration between two samples: at most the largest at the
+    // samples plus the largest change between consecutive samples.
+    let jerk = peak(samples, |s| &s.qddd);
+    let accel = peak(samples, |s| &s.qdd);
     let (v, a) = jumps(samples, accel, jerk);
     assert!(v <= 1.0, "velocity jump {v}");
     assert!(a <= 1.0, "acceleration jump {a} x (max jerk dt + 1e-9)");
@@ -255,10 +265,10 @@ fn blends_are_c2_in_path_terms_at_the_sphere_boundaries() {
         .replace("kind = ", "duration = 2.0\nkind = ");
     let run = run(&text).unwrap();
     let samples = &run.trajectory.samples;
-    let jerk = samples.iter().map(|s| s.qddd.max_abs()).fold(0.0, f64::max);
-    // The largest acceleration between samples is at most the largest at the samples plus
-    // jerk x dt.
-    let accel = samples.iter().map(|s| s.qdd.max_abs()).fold(0.0, f64::max) + jerk * 1e-3;
+    // The largest jerk and acceleration between two samples: at most the largest at the
+    // samples plus the largest change between consecutive samples.
+    let jerk = peak(samples, |s| &s.qddd);
+    let accel = peak(samples, |s| &s.qdd);
     let (v, a) = jumps(samples, accel, jerk);
     assert!(v <= 1.0 && a <= 1.0, "jumps {v} {a}");
     // The moves outside the blends take their own durations: the first move's part before

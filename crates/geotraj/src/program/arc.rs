@@ -27,6 +27,12 @@ use nalgebra::{IsometryMatrix3, Matrix3, Matrix6, Rotation3, Vector3, Vector6};
 /// the angle at the via point below which the three are collinear.
 const COINCIDENT: f64 = 1e-9;
 
+/// The largest step (rad of circle angle and of tool rotation) between the arc's nodes: the
+/// exact points between which its path is interpolated by septic Hermite polynomials, as a
+/// geodesic's between integrator steps (the interpolation error, of order `h^8`, stays below
+/// 1e-12 m of the circle).
+const NODE_SPACING: f64 = 0.02;
+
 /// An arc's circle and the arm's configurations along it.
 #[derive(Clone, Debug)]
 pub(crate) struct ArcPath {
@@ -42,6 +48,9 @@ pub(crate) struct ArcPath {
     omega: Vector3<f64>,
     /// The configurations at `s = i / (nodes.len() - 1)`, seeds of the Newton solves.
     nodes: Vec<JointVector>,
+    /// The exact path points there, the nodes of the arc's interpolant.
+    pub(crate) grid: Vec<f64>,
+    pub(crate) points: Vec<PathPoint>,
 }
 
 impl ArcPath {
@@ -122,10 +131,12 @@ impl ArcPath {
             rotation0,
             omega,
             nodes: Vec::new(),
+            grid: Vec::new(),
+            points: Vec::new(),
         };
-        // Continuation from the start: steps of at most 0.01 rad of circle angle and 0.01 rad
-        // of tool rotation, each seeded from the one before.
-        let steps = ((angle.max(omega.norm()) / 0.01).ceil() as usize).max(16);
+        // Continuation from the start: steps of at most NODE_SPACING of circle angle and of
+        // tool rotation, each seeded from the one before.
+        let steps = ((angle.max(omega.norm()) / NODE_SPACING).ceil() as usize).max(16);
         let mut q = *q0;
         arc.nodes.push(q);
         for i in 1..=steps {
@@ -148,6 +159,12 @@ impl ArcPath {
             q = next;
             arc.nodes.push(q);
         }
+        arc.grid = (0..=steps).map(|i| i as f64 / steps as f64).collect();
+        arc.points = arc
+            .grid
+            .iter()
+            .map(|&s| arc.exact_point(robot, index, s))
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(arc)
     }
 
@@ -168,6 +185,7 @@ impl ArcPath {
     fn solve(&self, robot: &Robot, s: f64, seed: &JointVector) -> Result<JointVector, String> {
         let (p, r) = self.pose(s);
         let mut q = *seed;
+        let mut residual = (f64::INFINITY, f64::INFINITY);
         for _ in 0..30 {
             let frames = chain_frames(robot, &q);
             let dp = p - frames.tool_position();
@@ -180,16 +198,22 @@ impl ArcPath {
             for i in 0..6 {
                 q[i] += dq[i];
             }
-            if dp.norm() < 1e-13 && dr.norm() < 1e-13 {
+            residual = (dp.norm(), dr.norm());
+            if residual.0 < 1e-13 && residual.1 < 1e-13 {
                 return Ok(q);
             }
         }
-        Err("Newton's method on the pose did not converge (near a singularity)".to_string())
+        Err(format!(
+            "Newton's method on the pose did not converge (the circle leaves the workspace or \
+             passes a singularity): position error \
+             {:.3e} m, rotation error {:.3e} rad",
+            residual.0, residual.1
+        ))
     }
 
     /// The path point at `s`: `q` by Newton from the nearest node, its derivatives from the
     /// Jacobian (module docs).
-    pub(crate) fn point(&self, robot: &Robot, index: usize, s: f64) -> Result<PathPoint, Error> {
+    fn exact_point(&self, robot: &Robot, index: usize, s: f64) -> Result<PathPoint, Error> {
         let s = s.clamp(0.0, 1.0);
         let m = self.nodes.len() - 1;
         let seed = &self.nodes[((s * m as f64).round() as usize).min(m)];

@@ -67,7 +67,7 @@ use path::{joint_length, stretches, MovePaths, Stretch};
 
 /// The fewest grid segments of the time-optimal law on any piece of a stretch (a move's part
 /// or a blend).
-const MIN_SEGMENTS_PER_PIECE: usize = 100;
+const MIN_SEGMENTS_PER_PIECE: usize = 60;
 
 /// The most grid segments of one stretch.
 const MAX_SEGMENTS: usize = 200_000;
@@ -92,7 +92,8 @@ impl Default for ProgramOptions {
             rate: 1000.0,
             boundary_value: PlanOptions::default().boundary_value(),
             time_optimal: TimeOptimalOptions {
-                segments: 400,
+                segments: 300,
+                margin: 1e-3,
                 ..Default::default()
             },
         }
@@ -152,13 +153,33 @@ pub fn run_program(
         })
         .collect::<Result<Vec<_>, Error>>()?;
     let stretches = stretches(robot, &moves, &paths, &weights)?;
-    let mut margin = options.time_optimal.margin;
-    let mut last_error = None;
-    for _ in 0..4 {
-        let laws = stretches
+    let constraints = if law == TimeLaw::Optimal {
+        stretches
             .iter()
-            .map(|st| stretch_law(robot, &paths, st, &moves, law, &limits, options, margin))
-            .collect::<Result<Vec<_>, Error>>()?;
+            .map(|st| stretch_constraints(robot, &paths, st, &limits, &options.time_optimal))
+            .collect::<Result<Vec<_>, Error>>()?
+    } else {
+        Vec::new()
+    };
+    let closed = |st: &Stretch| {
+        let duration = moves[st.first..=st.last]
+            .iter()
+            .map(|m| m.duration.unwrap_or(0.0))
+            .sum();
+        StretchLaw::Closed(law, duration)
+    };
+    let mut margins = vec![options.time_optimal.margin; stretches.len()];
+    let mut laws = match law {
+        TimeLaw::Optimal => constraints
+            .iter()
+            .map(|c| Ok(StretchLaw::Optimal(c.profile(robot, margins[0])?)))
+            .collect::<Result<Vec<_>, Error>>()?,
+        _ => stretches.iter().map(closed).collect(),
+    };
+    // A sample over a limit (between the grid points where the limits are imposed) repeats
+    // its stretch's law with 10 times the margin, at most three times per stretch.
+    let mut retries = vec![0; stretches.len()];
+    loop {
         let (trajectory, sample_moves, stops) =
             sample(robot, &paths, &stretches, &laws, options.rate, &guards)?;
         let checked = if law == TimeLaw::Optimal {
@@ -177,34 +198,31 @@ pub fn run_program(
                 }
                 return Ok(outcome(robot, start, &moves, trajectory, sample_moves, stops));
             }
-            Err(e) if law == TimeLaw::Optimal => last_error = Some(e),
-            Err(e) => return Err(e),
+            Err(e) => {
+                let t = match &e {
+                    Error::LimitViolation { t, .. } if law == TimeLaw::Optimal => *t,
+                    _ => return Err(e),
+                };
+                let j = stops.partition_point(|&s| s <= t).saturating_sub(1).min(laws.len() - 1);
+                if retries[j] == 3 {
+                    return Err(e);
+                }
+                retries[j] += 1;
+                margins[j] = (margins[j] * 10.0).max(1e-9);
+                laws[j] = StretchLaw::Optimal(constraints[j].profile(robot, margins[j])?);
+            }
         }
-        margin = (margin * 10.0).max(1e-9);
     }
-    Err(last_error.expect("four attempts"))
 }
 
-/// The time law of a stretch: time-optimal under `limits` with the limits tightened by
-/// `margin`, or `law` over the sum of its moves' durations.
-#[allow(clippy::too_many_arguments)]
-fn stretch_law(
+/// The time-optimal law's constraints along a stretch under `limits`.
+fn stretch_constraints(
     robot: &Robot,
     paths: &MovePaths,
     stretch: &Stretch,
-    moves: &[moves::PlannedMove],
-    law: TimeLaw,
     limits: &Limits,
-    options: &ProgramOptions,
-    margin: f64,
-) -> Result<StretchLaw, Error> {
-    if law != TimeLaw::Optimal {
-        let duration = moves[stretch.first..=stretch.last]
-            .iter()
-            .map(|m| m.duration.unwrap_or(0.0))
-            .sum();
-        return Ok(StretchLaw::Closed(law, duration));
-    }
+    options: &TimeOptimalOptions,
+) -> Result<PathConstraints, Error> {
     // The grid is uniform in sigma: every piece (a short blend too) gets at least
     // MIN_SEGMENTS_PER_PIECE segments, so that the limits imposed at the grid points also hold
     // between them where the path bends most.
@@ -214,15 +232,14 @@ fn stretch_law(
         .iter()
         .map(|p| p.length / stretch.total)
         .fold(1.0, f64::min);
-    let segments = (options.time_optimal.segments * count)
+    let segments = (options.segments * count)
         .max((MIN_SEGMENTS_PER_PIECE as f64 / shortest).ceil() as usize)
         .min(MAX_SEGMENTS);
-    let gravity = options.time_optimal.gravity;
-    let constraints = PathConstraints::along(segments, &mut |sigma, lists| {
+    let gravity = options.gravity;
+    PathConstraints::along(segments, &mut |sigma, lists| {
         let p = stretch.point(robot, paths, sigma)?;
         point_constraints(robot, limits, gravity, &p, lists)
-    })?;
-    Ok(StretchLaw::Optimal(constraints.profile(robot, margin)?))
+    })
 }
 
 /// Samples every stretch in turn at `rate` on one clock, with a sample at every stop.

@@ -19,16 +19,11 @@ use crate::robot::Robot;
 use crate::trajectory::{PathInterpolant, PathPoint};
 use nalgebra::Vector3;
 
-/// A move's path, evaluated in its own parameter `s`.
-pub(crate) enum MovePath<'a> {
-    Geodesic(PathInterpolant<'a>),
-    Arc(&'a super::arc::ArcPath),
-}
-
-/// Every move's path.
+/// Every move's path, evaluated in its own parameter `s`: a geodesic's interpolant, or the
+/// arc's through its exact nodes.
 pub(crate) struct MovePaths<'a> {
     robot: &'a Robot,
-    paths: Vec<MovePath<'a>>,
+    paths: Vec<PathInterpolant<'a>>,
 }
 
 impl<'a> MovePaths<'a> {
@@ -41,9 +36,13 @@ impl<'a> MovePaths<'a> {
             .iter()
             .map(|m| match &m.geometry {
                 MoveGeometry::Geodesic { geodesic, metric } => {
-                    PathInterpolant::new(robot, metric, geodesic, guards).map(MovePath::Geodesic)
+                    PathInterpolant::new(robot, metric, geodesic, guards)
                 }
-                MoveGeometry::Arc(arc) => Ok(MovePath::Arc(arc)),
+                MoveGeometry::Arc(arc) => Ok(PathInterpolant::from_points(
+                    robot.dof(),
+                    &arc.grid,
+                    &arc.points,
+                )),
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(MovePaths { robot, paths })
@@ -51,10 +50,7 @@ impl<'a> MovePaths<'a> {
 
     /// Move `k` (0-based) at `s`.
     pub(crate) fn point(&self, k: usize, s: f64) -> Result<PathPoint, Error> {
-        match &self.paths[k] {
-            MovePath::Geodesic(p) => p.point(s),
-            MovePath::Arc(arc) => arc.point(self.robot, k + 1, s),
-        }
+        self.paths[k].point(s)
     }
 
     /// The tool position of move `k` at `s`.
@@ -217,6 +213,7 @@ pub(crate) fn stretches(
                 q: p.q,
                 d1: p.v.scaled(scale),
                 d2: p.a.scaled(scale * scale),
+                d3: p.j.scaled(scale * scale * scale),
             };
             let a = end(paths.point(k, cut.s_out)?, length / w);
             let b = end(paths.point(k + 1, next.s_in)?, length / w1);

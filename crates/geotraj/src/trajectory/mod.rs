@@ -402,6 +402,22 @@ impl<'a> PathInterpolant<'a> {
         })
     }
 
+    /// The interpolant through exact points `nodes` at the increasing parameters `grid`
+    /// (from 0 to 1): septic Hermite joints and quintic Hermite tool motion between them, as
+    /// between an integrator's steps (a path known pointwise, such as a program's arc).
+    pub(crate) fn from_points(n: usize, grid: &[f64], nodes: &[PathPoint]) -> PathInterpolant<'a> {
+        let steps = grid
+            .windows(2)
+            .zip(nodes.windows(2))
+            .map(|(s, p)| StepInterpolant::new(n, s[0], s[1] - s[0], &p[0], &p[1]))
+            .collect();
+        PathInterpolant {
+            n,
+            steps,
+            exact: None,
+        }
+    }
+
     /// The path point at `s`, clamped to `[0, 1]`. Errors: those of [`exact_point`] on a
     /// fixed-step path (a singular metric at `s`).
     pub(crate) fn point(&self, s: f64) -> Result<PathPoint, Error> {
