@@ -444,3 +444,54 @@ fn malformed_programs_name_the_move() {
         e => panic!("{e}"),
     }
 }
+
+#[test]
+fn the_ten_move_program_is_continuous_and_within_its_limits() {
+    let robot = rs06l();
+    let text = include_str!("../../../programs/ten-moves.toml");
+    let run = run(text).unwrap();
+    assert_eq!(run.moves.len(), 10);
+    assert_eq!(run.blends.len(), 8);
+    let v_max = [1.0, 1.0, 1.2, 2.0, 2.0, 3.0];
+    let a_max = [2.0, 2.0, 3.0, 5.0, 5.0, 8.0];
+    let samples = &run.trajectory.samples;
+    for w in samples.windows(2) {
+        let dt = w[1].t - w[0].t;
+        assert!(dt <= 1e-3 + 1e-12);
+        for i in 0..6 {
+            // The velocity jump between consecutive 1 kHz samples is at most a_max dt + 1e-9.
+            let jump = (w[1].qd[i] - w[0].qd[i]).abs();
+            assert!(jump <= a_max[i] * dt + 1e-9, "joint {i} at t = {}: {jump}", w[0].t);
+        }
+    }
+    for s in samples {
+        for i in 0..6 {
+            assert!(s.qd[i].abs() <= v_max[i] && s.qdd[i].abs() <= a_max[i]);
+        }
+    }
+    let (line, joint) = geodesic_deviation(&robot, &run);
+    assert!(line < 1e-9 && joint < 1e-9, "{line:e} {joint:e}");
+    // Inside each blend the tool stays within the radius of its corner.
+    for (s, &m) in samples.iter().zip(&run.sample_moves) {
+        if m == -1 {
+            let d = run
+                .blends
+                .iter()
+                .map(|b| (s.tool.position - Vector3::from(b.corner)).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(d <= 0.02 * (1.0 + 1e-9));
+        }
+    }
+    // The arc (move 3) stays on its circle outside its blend spheres.
+    let m3 = &run.moves[2];
+    let via = Vector3::new(0.43785452110558143, -1.2216617514413133, -0.7390868088115581);
+    let (c, n, radius) = circle(tool(&robot, &m3.start), via, tool(&robot, &m3.end));
+    for (s, &m) in samples.iter().zip(&run.sample_moves) {
+        if m == 3 {
+            let d = s.tool.position - c;
+            let off = d.dot(&n);
+            let r = (d - off * n).norm() - radius;
+            assert!(off.hypot(r) < 1e-9, "{:e}", off.hypot(r));
+        }
+    }
+}
