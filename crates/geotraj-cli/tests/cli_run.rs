@@ -34,7 +34,11 @@ fn a_program_is_one_csv_with_a_move_column() {
     let program = write(&dir, "p.toml", PROGRAM);
     let csv = dir.join("out.csv");
     let out = geotraj(&["run", &program, "--out", csv.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -74,10 +78,18 @@ fn a_program_is_one_csv_with_a_move_column() {
 #[test]
 fn an_arc_between_blended_moves_runs() {
     let dir = temp_dir("run_arc");
-    let text = PROGRAM.replacen("kind = \"line\"", "kind = \"arc\"\nvia = [0.2, -1.25, -0.84]", 1);
+    let text = PROGRAM.replacen(
+        "kind = \"line\"",
+        "kind = \"arc\"\nvia = [0.2, -1.25, -0.84]",
+        1,
+    );
     let program = write(&dir, "arc.toml", &text);
     let out = geotraj(&["run", &program, "--rate", "200"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let csv = String::from_utf8(out.stdout).unwrap();
     assert!(csv.lines().next().unwrap().ends_with(",move"));
     assert!(csv.lines().skip(1).any(|l| l.ends_with(",2")));
@@ -88,8 +100,19 @@ fn json_points_carry_the_move() {
     let dir = temp_dir("run_json");
     let program = write(&dir, "p.toml", PROGRAM);
     let json = dir.join("out.json");
-    let out = geotraj(&["run", &program, "--out", json.to_str().unwrap(), "--rate", "100"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = geotraj(&[
+        "run",
+        &program,
+        "--out",
+        json.to_str().unwrap(),
+        "--rate",
+        "100",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let points = v["points"].as_array().unwrap();
@@ -120,22 +143,40 @@ fn malformed_programs_fail_naming_the_move_and_write_nothing() {
         "move 1: program does not parse: unknown field `speed`",
     );
     fails_naming(
-        &PROGRAM.replacen("to = [-1.33122, -0.38488, -1.89743, 0.05567, -0.52889, -0.55279]\n", "", 1),
+        &PROGRAM.replacen(
+            "to = [-1.33122, -0.38488, -1.89743, 0.05567, -0.52889, -0.55279]\n",
+            "",
+            1,
+        ),
         "move 2: no target",
     );
     fails_naming(
-        &PROGRAM.replacen("to_pose = [0.67", "to = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]\nto_pose = [0.67", 1),
+        &PROGRAM.replacen(
+            "to_pose = [0.67",
+            "to = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]\nto_pose = [0.67",
+            1,
+        ),
         "move 3: both `to` and `to_pose`",
     );
-    fails_naming(&format!("{PROGRAM}blend = 0.02\n"), "move 3: blend 0.02 m on the last move");
+    fails_naming(
+        &format!("{PROGRAM}blend = 0.02\n"),
+        "move 3: blend 0.02 m on the last move",
+    );
     fails_naming(
         &PROGRAM.replacen("to_pose = [0.67", "to_pose = [4.67", 1),
         "move 3: the goal is out of reach",
     );
     fails_naming(
-        &PROGRAM.replacen("kind = \"line\"", "kind = \"line\"\nvia = [0.2, -1.25, -0.84]", 1),
+        &PROGRAM.replacen(
+            "kind = \"line\"",
+            "kind = \"line\"\nvia = [0.2, -1.25, -0.84]",
+            1,
+        ),
         "move 2: `via` belongs to arcs only",
     );
-    fails_naming("robot = \"rs06l\"\nstart = [0.0]\n", "program start has 1 joint values");
+    fails_naming(
+        "robot = \"rs06l\"\nstart = [0.0]\n",
+        "program start has 1 joint values",
+    );
     fails_naming("start = [0.0]\n", "the program names no robot");
 }

@@ -18,7 +18,10 @@ const Q4: [f64; 6] = [-1.25, -0.35, -1.75, 0.0, -0.6, -0.6];
 fn list(q: &[f64]) -> String {
     format!(
         "[{}]",
-        q.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", ")
+        q.iter()
+            .map(|x| format!("{x:?}"))
+            .collect::<Vec<_>>()
+            .join(", ")
     )
 }
 
@@ -35,7 +38,11 @@ fn tool(robot: &Robot, q: &[f64]) -> Vector3<f64> {
 }
 
 fn run(text: &str) -> Result<ProgramRun, Error> {
-    run_program(&rs06l(), &Program::from_toml(text)?, &ProgramOptions::default())
+    run_program(
+        &rs06l(),
+        &Program::from_toml(text)?,
+        &ProgramOptions::default(),
+    )
 }
 
 fn program_error(text: &str) -> ProgramError {
@@ -76,7 +83,13 @@ fn line_distance(p: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 fn joint_line_distance(q: &[f64], a: &[f64], b: &[f64]) -> f64 {
     let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| y - x).collect();
     let dd: f64 = d.iter().map(|x| x * x).sum();
-    let t = (q.iter().zip(a).zip(&d).map(|((q, a), d)| (q - a) * d).sum::<f64>() / dd)
+    let t = (q
+        .iter()
+        .zip(a)
+        .zip(&d)
+        .map(|((q, a), d)| (q - a) * d)
+        .sum::<f64>()
+        / dd)
         .clamp(0.0, 1.0);
     q.iter()
         .zip(a)
@@ -128,7 +141,10 @@ fn jumps(samples: &[TrajectorySample], a_max: f64, j_max: f64) -> (f64, f64) {
 }
 
 /// The largest magnitude of `f` at the samples plus its largest change between two.
-fn peak(samples: &[TrajectorySample], f: impl Fn(&TrajectorySample) -> &geotraj::JointVector) -> f64 {
+fn peak(
+    samples: &[TrajectorySample],
+    f: impl Fn(&TrajectorySample) -> &geotraj::JointVector,
+) -> f64 {
     let at = samples.iter().map(|s| f(s).max_abs()).fold(0.0, f64::max);
     let change = samples
         .windows(2)
@@ -194,7 +210,11 @@ fn with_blends_the_moves_stay_on_their_geodesics_and_the_blends_in_their_spheres
     let blend = 0.01;
     let run = run(&four_moves(&robot, blend)).unwrap();
     assert_eq!(run.blends.len(), 3);
-    assert_eq!(run.stops.len(), 2, "the arm stops only at the start and the end");
+    assert_eq!(
+        run.stops.len(),
+        2,
+        "the arm stops only at the start and the end"
+    );
     let (line, joint) = geodesic_deviation(&robot, &run);
     assert!(line < 1e-9, "line deviation {line:e} m");
     assert!(joint < 1e-9, "joint-line deviation {joint:e} rad");
@@ -206,11 +226,23 @@ fn with_blends_the_moves_stay_on_their_geodesics_and_the_blends_in_their_spheres
             .map(|b| (smp.tool.position - Vector3::from(b.corner)).norm())
             .fold(f64::INFINITY, f64::min);
         if label == -1 {
-            assert!(nearest <= blend * (1.0 + 1e-9), "{nearest} at t = {}", smp.t);
+            assert!(
+                nearest <= blend * (1.0 + 1e-9),
+                "{nearest} at t = {}",
+                smp.t
+            );
             // Never at rest inside a blend.
-            assert!(smp.qd.max_abs() > 1e-6, "stopped in a blend at t = {}", smp.t);
+            assert!(
+                smp.qd.max_abs() > 1e-6,
+                "stopped in a blend at t = {}",
+                smp.t
+            );
         } else {
-            assert!(nearest >= blend * (1.0 - 1e-9), "{nearest} at t = {}", smp.t);
+            assert!(
+                nearest >= blend * (1.0 - 1e-9),
+                "{nearest} at t = {}",
+                smp.t
+            );
         }
     }
     // Continuous velocity: no jump larger than a_max dt; every limit held.
@@ -310,7 +342,9 @@ fn check_arc(via: Vector3<f64>, end: Vector3<f64>, turn: f64) -> f64 {
     let e2 = n.cross(&e1);
     let angle = |p: &Vector3<f64>| {
         let d = p - c;
-        d.dot(&e2).atan2(d.dot(&e1)).rem_euclid(std::f64::consts::TAU)
+        d.dot(&e2)
+            .atan2(d.dot(&e1))
+            .rem_euclid(std::f64::consts::TAU)
     };
     let total = angle(&end);
     let omega = (r0.inverse() * r1).scaled_axis();
@@ -410,7 +444,13 @@ fn malformed_programs_name_the_move() {
     assert_eq!(program_error(&both), ProgramError::BothTargets { index: 2 });
     // A blend on the last move.
     let e = program_error(&format!("{base}blend = 0.01\n"));
-    assert_eq!(e, ProgramError::BlendOnLastMove { index: 4, radius: 0.01 });
+    assert_eq!(
+        e,
+        ProgramError::BlendOnLastMove {
+            index: 4,
+            radius: 0.01
+        }
+    );
     // An unreachable pose in move 1.
     let far = base.replacen(
         &pose_of(&robot, &TABLE3_GOAL),
@@ -461,7 +501,11 @@ fn the_ten_move_program_is_continuous_and_within_its_limits() {
         for i in 0..6 {
             // The velocity jump between consecutive 1 kHz samples is at most a_max dt + 1e-9.
             let jump = (w[1].qd[i] - w[0].qd[i]).abs();
-            assert!(jump <= a_max[i] * dt + 1e-9, "joint {i} at t = {}: {jump}", w[0].t);
+            assert!(
+                jump <= a_max[i] * dt + 1e-9,
+                "joint {i} at t = {}: {jump}",
+                w[0].t
+            );
         }
     }
     for s in samples {
@@ -484,7 +528,11 @@ fn the_ten_move_program_is_continuous_and_within_its_limits() {
     }
     // The arc (move 3) stays on its circle outside its blend spheres.
     let m3 = &run.moves[2];
-    let via = Vector3::new(0.43785452110558143, -1.2216617514413133, -0.7390868088115581);
+    let via = Vector3::new(
+        0.43785452110558143,
+        -1.2216617514413133,
+        -0.7390868088115581,
+    );
     let (c, n, radius) = circle(tool(&robot, &m3.start), via, tool(&robot, &m3.end));
     for (s, &m) in samples.iter().zip(&run.sample_moves) {
         if m == 3 {

@@ -21,9 +21,7 @@ pub struct RunOutput {
 /// Reads, runs and writes the program at `path`: `out` (CSV or JSON by its extension) written
 /// atomically only when the whole program succeeded.
 pub fn run(path: &Path, out: Option<&Path>, rate: f64) -> Result<RunOutput, CliError> {
-    let format = out
-        .map(|p| TrajectoryFormat::of("--out", p))
-        .transpose()?;
+    let format = out.map(|p| TrajectoryFormat::of("--out", p)).transpose()?;
     let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
         action: "cannot read",
         path: path.to_path_buf(),

@@ -19,7 +19,9 @@ pub enum ProgramError {
     #[error("the program has no moves: add at least one [[move]] table")]
     NoMoves,
     /// A move with neither `to` nor `to_pose`.
-    #[error("move {index}: no target: give `to` (joint values) or `to_pose` (x, y, z, qx, qy, qz, qw)")]
+    #[error(
+        "move {index}: no target: give `to` (joint values) or `to_pose` (x, y, z, qx, qy, qz, qw)"
+    )]
     MissingTarget {
         /// 1-based index of the move.
         index: usize,
@@ -103,7 +105,9 @@ pub enum ProgramError {
     /// Start, via point and target of an arc on one line (or two of them equal): no circle.
     #[error(
         "move {index}: the arc's start ({}), via point ({}) and target ({}) {why}",
-        point(start), point(via), point(end)
+        point(start),
+        point(via),
+        point(end)
     )]
     NoCircle {
         /// 1-based index of the move.

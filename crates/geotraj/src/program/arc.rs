@@ -107,15 +107,18 @@ impl ArcPath {
             return Err(no_circle("are collinear"));
         }
         // Circumcentre relative to p0: ((|u|^2 w - |w|^2 u) x (u x w)) / (2 |u x w|^2).
-        let center =
-            p0 + (u.norm_squared() * w - w.norm_squared() * u).cross(&uxw) / (2.0 * uxw.norm_squared());
+        let center = p0
+            + (u.norm_squared() * w - w.norm_squared() * u).cross(&uxw)
+                / (2.0 * uxw.norm_squared());
         let normal = uxw.normalize();
         let radius = (p0 - center).norm();
         let e1 = (p0 - center) / radius;
         let e2 = normal.cross(&e1);
         let angle_of = |p: Vector3<f64>| {
             let d = p - center;
-            d.dot(&e2).atan2(d.dot(&e1)).rem_euclid(std::f64::consts::TAU)
+            d.dot(&e2)
+                .atan2(d.dot(&e1))
+                .rem_euclid(std::f64::consts::TAU)
         };
         // With n = u x w the points are in counter-clockwise order about n: the via point comes
         // before the target.

@@ -196,14 +196,24 @@ pub fn run_program(
                 } else {
                     check_limits(robot, &trajectory)?;
                 }
-                return Ok(outcome(robot, start, &moves, trajectory, sample_moves, stops));
+                return Ok(outcome(
+                    robot,
+                    start,
+                    &moves,
+                    trajectory,
+                    sample_moves,
+                    stops,
+                ));
             }
             Err(e) => {
                 let t = match &e {
                     Error::LimitViolation { t, .. } if law == TimeLaw::Optimal => *t,
                     _ => return Err(e),
                 };
-                let j = stops.partition_point(|&s| s <= t).saturating_sub(1).min(laws.len() - 1);
+                let j = stops
+                    .partition_point(|&s| s <= t)
+                    .saturating_sub(1)
+                    .min(laws.len() - 1);
                 if retries[j] == 3 {
                     return Err(e);
                 }

@@ -20,9 +20,12 @@ use nalgebra::IsometryMatrix3;
 #[derive(Clone, Debug)]
 pub(crate) enum MoveGeometry {
     /// A geodesic of `metric`.
-    Geodesic { geodesic: Geodesic, metric: Metric },
+    Geodesic {
+        geodesic: Box<Geodesic>,
+        metric: Metric,
+    },
     /// A circular move.
-    Arc(ArcPath),
+    Arc(Box<ArcPath>),
 }
 
 /// One planned move.
@@ -89,7 +92,10 @@ fn check_move(
     }
     match (spec.kind, spec.via) {
         (MoveKind::Arc, None) => {
-            return Err(inconsistent(index, "an arc needs a `via` point [x, y, z] (m)"))
+            return Err(inconsistent(
+                index,
+                "an arc needs a `via` point [x, y, z] (m)",
+            ))
         }
         (MoveKind::Line | MoveKind::Joint, Some(_)) => {
             return Err(inconsistent(
@@ -215,7 +221,7 @@ pub(crate) fn plan_moves(
                         ));
                     }
                 }
-                MoveGeometry::Arc(arc)
+                MoveGeometry::Arc(Box::new(arc))
             }
             MoveKind::Line | MoveKind::Joint => {
                 let metric = move_metric(robot, index, spec)?;
@@ -223,7 +229,10 @@ pub(crate) fn plan_moves(
                     Target::Joints(j) => {
                         let geodesic = solve_geodesic(robot, &metric, &q, j, bv)
                             .map_err(|e| at_move(index, e))?;
-                        MoveGeometry::Geodesic { geodesic, metric }
+                        MoveGeometry::Geodesic {
+                            geodesic: Box::new(geodesic),
+                            metric,
+                        }
                     }
                     Target::Pose(pose) => {
                         let options = GoalOptions {
@@ -233,7 +242,7 @@ pub(crate) fn plan_moves(
                         let selection = solve_to_pose(robot, &metric, &q, pose, &options)
                             .map_err(|e| at_move(index, e))?;
                         MoveGeometry::Geodesic {
-                            geodesic: selection.geodesic().clone(),
+                            geodesic: Box::new(selection.geodesic().clone()),
                             metric: selection.chosen_metric().clone(),
                         }
                     }

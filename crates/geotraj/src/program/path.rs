@@ -65,8 +65,8 @@ impl<'a> MovePaths<'a> {
 pub(crate) enum PieceKind {
     /// Move `index` (0-based) on `s in [s0, s1]`.
     Move { index: usize, s0: f64, s1: f64 },
-    /// The blend after move `after` (0-based).
-    Blend { curve: BlendCurve },
+    /// A blend.
+    Blend { curve: Box<BlendCurve> },
 }
 
 /// A piece on `[start, start + length]` of the raw parameter.
@@ -159,7 +159,13 @@ pub(crate) fn stretches(
             .into());
         }
     }
-    let mut cuts = vec![Cut { s_in: 0.0, s_out: 1.0 }; moves.len()];
+    let mut cuts = vec![
+        Cut {
+            s_in: 0.0,
+            s_out: 1.0
+        };
+        moves.len()
+    ];
     for k in 0..moves.len() {
         let radius = moves[k].blend;
         if radius == 0.0 {
@@ -222,7 +228,9 @@ pub(crate) fn stretches(
             pieces.push(Piece {
                 start: raw,
                 length,
-                kind: PieceKind::Blend { curve },
+                kind: PieceKind::Blend {
+                    curve: Box::new(curve),
+                },
             });
             raw += length;
         } else {

@@ -198,9 +198,7 @@ mod tests {
     fn an_unknown_key_names_its_move() {
         let text = "start = [0.0]\n[[move]]\nkind = \"joint\"\nto = [1.0]\n[[move]]\nkind = \"joint\"\nspeed = 2\n";
         let e = Program::from_toml(text).unwrap_err();
-        let Error::Program(p) = &e else {
-            panic!("{e}")
-        };
+        let Error::Program(p) = &e else { panic!("{e}") };
         let ProgramError::Parse { index, message } = p.as_ref() else {
             panic!("{e}")
         };

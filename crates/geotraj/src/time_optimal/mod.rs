@@ -34,8 +34,8 @@ use crate::limits::{LimitKind, Limits};
 use crate::metric::Metric;
 use crate::robot::Robot;
 use crate::trajectory::{assemble, PathInterpolant, SamplingOptions, Trajectory};
-pub(crate) use constraints::{point_constraints, ConstraintLists};
 use constraints::PointConstraints;
+pub(crate) use constraints::{point_constraints, ConstraintLists};
 use nalgebra::Vector3;
 
 /// How the time-optimal law is computed.
