@@ -11,6 +11,7 @@ mod output;
 mod planning;
 mod plot;
 mod pose_arg;
+mod program_figure;
 mod report;
 mod robot_source;
 mod summary;
@@ -381,6 +382,10 @@ enum Command {
         /// Sample rate (Hz).
         #[arg(long, default_value_t = 1000.0)]
         rate: f64,
+        /// Also write the tool path in three projections with waypoints and blend spheres to
+        /// STEM.svg and STEM.png.
+        #[arg(long, value_name = "STEM")]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -393,9 +398,14 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Paper { out } => print(&commands::paper::run(&out)?),
         Command::Robots => print(&commands::robots::run()),
-        Command::Run { program, out, rate } => {
+        Command::Run {
+            program,
+            out,
+            rate,
+            plot,
+        } => {
             let rate = positive("--rate", rate)?;
-            let result = commands::run::run(&program, out.as_deref(), rate)?;
+            let result = commands::run::run(&program, out.as_deref(), rate, plot.as_deref())?;
             match result.stdout {
                 Some(csv) => {
                     eprint!("{}", result.summary);

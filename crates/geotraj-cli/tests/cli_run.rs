@@ -180,3 +180,34 @@ fn malformed_programs_fail_naming_the_move_and_write_nothing() {
     );
     fails_naming("start = [0.0]\n", "the program names no robot");
 }
+
+#[test]
+fn plot_writes_the_tool_path_figure() {
+    let dir = temp_dir("run_plot");
+    let program = write(&dir, "p.toml", PROGRAM);
+    let stem = dir.join("path");
+    let out = geotraj(&[
+        "run",
+        &program,
+        "--out",
+        dir.join("o.csv").to_str().unwrap(),
+        "--plot",
+        stem.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(dir.join("path.svg")).unwrap();
+    for text in [
+        "x-y projection",
+        "x-z projection",
+        "y-z projection",
+        "blend after move 1",
+        "waypoints",
+    ] {
+        assert!(svg.contains(text), "{text} not in the figure");
+    }
+    assert!(std::fs::metadata(dir.join("path.png")).unwrap().len() > 1000);
+}

@@ -4,6 +4,7 @@
 use crate::error::CliError;
 use crate::output::atomic::{write_atomically, TrajectoryFormat};
 use crate::output::{trajectory_csv, trajectory_json};
+use crate::program_figure::write_program_figure;
 use crate::robot_source::{load_robot, ChainSelection};
 use geotraj::program::{run_program, Program, ProgramOptions, ProgramRun};
 use geotraj::robot::builtin::builtin_robot;
@@ -19,8 +20,13 @@ pub struct RunOutput {
 }
 
 /// Reads, runs and writes the program at `path`: `out` (CSV or JSON by its extension) written
-/// atomically only when the whole program succeeded.
-pub fn run(path: &Path, out: Option<&Path>, rate: f64) -> Result<RunOutput, CliError> {
+/// atomically only when the whole program succeeded, then the figure at `plot` (a file stem).
+pub fn run(
+    path: &Path,
+    out: Option<&Path>,
+    rate: f64,
+    plot: Option<&Path>,
+) -> Result<RunOutput, CliError> {
     let format = out.map(|p| TrajectoryFormat::of("--out", p)).transpose()?;
     let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
         action: "cannot read",
@@ -46,6 +52,11 @@ pub fn run(path: &Path, out: Option<&Path>, rate: f64) -> Result<RunOutput, CliE
         }
         (None, _) => Some(program_csv(&result)),
     };
+    let mut summary = summary;
+    if let Some(stem) = plot {
+        let (svg, png) = write_program_figure(&result, stem)?;
+        let _ = writeln!(summary, "figure: {} and {}", svg.display(), png.display());
+    }
     Ok(RunOutput { stdout, summary })
 }
 
