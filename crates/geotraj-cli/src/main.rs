@@ -11,6 +11,7 @@ mod output;
 mod planning;
 mod plot;
 mod pose_arg;
+mod program_figure;
 mod report;
 mod robot_source;
 mod summary;
@@ -382,6 +383,22 @@ enum Command {
     },
     /// List the built-in robots.
     Robots,
+    /// Run a motion program (docs/programs.md): line, joint and circular moves with blended
+    /// corners as one trajectory, with the move of each sample in a `move` column.
+    Run {
+        /// The program (TOML).
+        program: PathBuf,
+        /// Output file (.csv or .json); default: CSV on stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Sample rate (Hz).
+        #[arg(long, default_value_t = 1000.0)]
+        rate: f64,
+        /// Also write the tool path in three projections with waypoints and blend spheres to
+        /// STEM.svg and STEM.png.
+        #[arg(long, value_name = "STEM")]
+        plot: Option<PathBuf>,
+    },
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -393,6 +410,22 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Paper { out } => print(&commands::paper::run(&out)?),
         Command::Robots => print(&commands::robots::run()),
+        Command::Run {
+            program,
+            out,
+            rate,
+            plot,
+        } => {
+            let rate = positive("--rate", rate)?;
+            let result = commands::run::run(&program, out.as_deref(), rate, plot.as_deref())?;
+            match result.stdout {
+                Some(csv) => {
+                    eprint!("{}", result.summary);
+                    print(&csv);
+                }
+                None => print(&result.summary),
+            }
+        }
         Command::Batch {
             jobs,
             out,

@@ -43,7 +43,7 @@ use crate::limits::{LimitKind, Limits};
 use crate::linalg::JointVector;
 use crate::metric::Metric;
 use crate::robot::Robot;
-use crate::trajectory::{assemble, PathInterpolant, SamplingOptions, Trajectory};
+use crate::trajectory::{assemble, PathInterpolant, PathPoint, SamplingOptions, Trajectory};
 use constraints::{point_constraints, ConstraintLists, PathTable, PointConstraints};
 use nalgebra::Vector3;
 
@@ -122,7 +122,7 @@ pub fn check_limits_for_time_optimal(robot: &Robot, limits: &Limits) -> Result<(
 }
 
 /// The constraints at every grid point and segment midpoint of the path.
-struct PathConstraints {
+pub(crate) struct PathConstraints {
     s: Vec<f64>,
     h: f64,
     /// `2N + 1` points: grid point `i` at index `2i`, the midpoint of segment `i` at `2i + 1`.
@@ -142,7 +142,21 @@ impl PathConstraints {
         path: &PathInterpolant,
         options: &TimeOptimalOptions,
     ) -> Result<PathConstraints, Error> {
-        let n = options.segments;
+        PathConstraints::along(robot, limits, options.gravity, options.segments, &mut |s| {
+            path.point(s)
+        })
+    }
+
+    /// The constraints of a path on `n` uniform segments of `s in [0, 1]`, with its point at
+    /// `s` from `point` (a path known pointwise, such as a motion program's stretch of moves
+    /// and blends).
+    pub(crate) fn along(
+        robot: &Robot,
+        limits: &Limits,
+        gravity: Vector3<f64>,
+        n: usize,
+        point: &mut dyn FnMut(f64) -> Result<PathPoint, Error>,
+    ) -> Result<PathConstraints, Error> {
         let h = 1.0 / n as f64;
         let s: Vec<f64> = (0..=n).map(|i| i as f64 * h).collect();
         let mut lists = ConstraintLists::default();
@@ -153,8 +167,8 @@ impl PathConstraints {
             let sk = if k == 2 * n { 1.0 } else { k as f64 * 0.5 * h };
             lists.bounds.clear();
             lists.speeds.clear();
-            let p = path.point(sk)?;
-            point_constraints(robot, limits, options.gravity, &p, &mut lists)?;
+            let p = point(sk)?;
+            point_constraints(robot, limits, gravity, &p, &mut lists)?;
             if k == 0 {
                 table.bounds.reserve((2 * n + 1) * lists.bounds.len());
                 table.speeds.reserve(2 * n + 1);
@@ -310,7 +324,12 @@ impl PathConstraints {
     /// Reachability analysis with the limits tightened by `margin`; with `second_order`, the
     /// path acceleration varies linearly along each segment with the slopes of
     /// [`PathConstraints::slopes`].
-    fn profile(&self, robot: &Robot, margin: f64, second_order: bool) -> Result<Profile, Error> {
+    pub(crate) fn profile(
+        &self,
+        robot: &Robot,
+        margin: f64,
+        second_order: bool,
+    ) -> Result<Profile, Error> {
         if !self.table.jerk_sources.is_empty() {
             return self.jerk_profile(robot, margin);
         }
