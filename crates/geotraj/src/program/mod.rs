@@ -31,7 +31,7 @@
 //!    circle ([`arc`](self) module docs);
 //! 2. at a corner with a blend radius the path leaves move `k` where its tool enters the
 //!    sphere around the corner and joins move `k + 1` where its tool leaves it, through a
-//!    quintic in joint space matching both moves to second order; between two stops the
+//!    septic in joint space matching both moves to third order; between two stops the
 //!    pieces form one curve;
 //! 3. one time law runs over each such curve: the time-optimal law under the program's limits
 //!    (over the robot's own) by reachability analysis
