@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The HTML report in a browser (issue 24): the paper's report, a 7-joint URDF arm's plan, a
-# four-method comparison and a URDF arm drawn with primitive visuals, each opened from disk with
-# the network refused and checked by report-test.mjs, first in headless Chromium, then in
+# four-method comparison, a URDF arm drawn with primitive visuals and a motion program
+# (`geotraj run`), each opened from disk with the network refused and checked by
+# report-test.mjs, first in headless Chromium, then in
 # Firefox (Debian's firefox-esr). Firefox creates no WebGL context when headless on Linux, so it
 # runs with its window on a virtual X display (xvfb-run), drawing with Mesa's software renderer.
 # Usage: run.sh GEOTRAJ_BINARY [SCREENSHOT_DIR]
@@ -32,11 +33,14 @@ shots=${2:-$work/shots}
 "$bin" plan --robot "$repo/crates/geotraj/tests/data/robots/primitives.urdf" --tip tool0 \
     --from 0,0,0 --to 1.2,-0.8,0.08 --rate 100 \
     --out "$work/primitives.csv" --report "$work/primitives.html" >/dev/null
+"$bin" run "$repo/programs/weld-seam.toml" --rate 200 \
+    --out "$work/program.csv" --report "$work/program.html" >/dev/null
 reports=(
     "$work/paper/report.html:$work/paper/trajectory.csv"
     "$work/panda.html:$work/panda.csv"
     "$work/compare.html"
     "$work/primitives.html:$work/primitives.csv:7"
+    "$work/program.html:$work/program.csv"
 )
 node "$work/report-test.mjs" --browser chromium "$shots/chromium" "${reports[@]}"
 xvfb-run --auto-servernum --server-args="-screen 0 1600x1200x24" \

@@ -398,6 +398,10 @@ enum Command {
         /// STEM.svg and STEM.png.
         #[arg(long, value_name = "STEM")]
         plot: Option<PathBuf>,
+        /// Also write one self-contained HTML page: the arm moving through the program in 3D,
+        /// interactive charts and the summary.
+        #[arg(long, value_name = "FILE.html")]
+        report: Option<PathBuf>,
     },
 }
 
@@ -415,9 +419,16 @@ fn run(cli: Cli) -> Result<(), CliError> {
             out,
             rate,
             plot,
+            report,
         } => {
             let rate = positive("--rate", rate)?;
-            let result = commands::run::run(&program, out.as_deref(), rate, plot.as_deref())?;
+            let result = commands::run::run(
+                &program,
+                out.as_deref(),
+                rate,
+                plot.as_deref(),
+                report.as_deref(),
+            )?;
             match result.stdout {
                 Some(csv) => {
                     eprint!("{}", result.summary);

@@ -211,3 +211,58 @@ fn plot_writes_the_tool_path_figure() {
     }
     assert!(std::fs::metadata(dir.join("path.png")).unwrap().len() > 1000);
 }
+
+#[test]
+fn report_is_one_self_contained_page_whose_tool_follows_the_program() {
+    let dir = temp_dir("run_report");
+    let program = write(&dir, "p.toml", PROGRAM);
+    let (csv, html) = (dir.join("o.csv"), dir.join("p.html"));
+    let out = geotraj(&[
+        "run",
+        &program,
+        "--out",
+        csv.to_str().unwrap(),
+        "--report",
+        html.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let page = std::fs::read_to_string(&html).unwrap();
+    let lower = page.to_ascii_lowercase();
+    assert!(!lower.contains("src=\"http") && !lower.contains("href=\"http"));
+    assert!(!lower.contains("<link") && !lower.contains("<img"));
+    // The embedded frames put the tool where the CSV does at the start and at the end.
+    let open = r#"<script type="application/json" id="geotraj-data">"#;
+    let start = page.find(open).expect("the data element") + open.len();
+    let end = start + page[start..].find("</script>").unwrap();
+    let data: serde_json::Value = serde_json::from_str(&page[start..end]).unwrap();
+    let frames = data["methods"][0]["frames"].as_array().expect("frames");
+    let rows: Vec<Vec<f64>> = std::fs::read_to_string(&csv)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    for (frame, row) in [
+        (&frames[0], &rows[0]),
+        (frames.last().unwrap(), rows.last().unwrap()),
+    ] {
+        let p = frame["tool_p"].as_array().unwrap();
+        for k in 0..3 {
+            let drawn = p[k].as_f64().unwrap();
+            assert!(
+                (drawn - row[25 + k]).abs() < 1e-8,
+                "{drawn} vs {}",
+                row[25 + k]
+            );
+        }
+    }
+    let duration = data["duration"].as_f64().unwrap();
+    assert!(
+        (duration - rows.last().unwrap()[0]).abs() < 1e-12,
+        "{duration}"
+    );
+}

@@ -20,12 +20,14 @@ pub struct RunOutput {
 }
 
 /// Reads, runs and writes the program at `path`: `out` (CSV or JSON by its extension) written
-/// atomically only when the whole program succeeded, then the figure at `plot` (a file stem).
+/// atomically only when the whole program succeeded, then the figure at `plot` (a file stem)
+/// and the HTML report at `report`.
 pub fn run(
     path: &Path,
     out: Option<&Path>,
     rate: f64,
     plot: Option<&Path>,
+    report: Option<&Path>,
 ) -> Result<RunOutput, CliError> {
     let format = out.map(|p| TrajectoryFormat::of("--out", p)).transpose()?;
     let text = std::fs::read_to_string(path).map_err(|source| CliError::Io {
@@ -56,6 +58,10 @@ pub fn run(
     if let Some(stem) = plot {
         let (svg, png) = write_program_figure(&result, stem)?;
         let _ = writeln!(summary, "figure: {} and {}", svg.display(), png.display());
+    }
+    if let Some(p) = report {
+        crate::report::write_program_report(p, &robot, &result, &summary)?;
+        let _ = writeln!(summary, "report: {}", p.display());
     }
     Ok(RunOutput { stdout, summary })
 }

@@ -187,6 +187,30 @@ pub fn write_comparison_report(
     )
 }
 
+/// Writes the report of a motion program (`geotraj run --report`): the arm along the whole
+/// program, one trajectory whose charts run over every move and blend.
+pub fn write_program_report(
+    path: &Path,
+    robot: &Robot,
+    run: &geotraj::program::ProgramRun,
+    summary: &str,
+) -> Result<(), CliError> {
+    write_report(
+        path,
+        &ReportInput {
+            title: format!("geotraj run: {}", robot.name()),
+            robot,
+            metric: "per move: pose (line), joint (joint move), the circle (arc)".to_string(),
+            limits: "every limit checked at every sample".to_string(),
+            summary: summary.to_string(),
+            methods: vec![MethodInput {
+                name: "program",
+                trajectory: Ok(&run.trajectory),
+            }],
+        },
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
