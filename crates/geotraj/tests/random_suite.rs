@@ -2,7 +2,7 @@
 //! the built-in arms and the vendored URDFs; random ends, metrics and options), each of which
 //! must either succeed and pass the oracle of `common/random_cases.rs` (finite samples, the
 //! exact sample count, both ends met, the straight tool line for 6-joint arms in the pose
-//! metric when integrated adaptively) or return a typed error, never panic, and finish within
+//! metric, whatever the integrator) or return a typed error, never panic, and finish within
 //! its work budget.
 //! `cargo run --release --example random_suite -- CASES` runs as many as asked for.
 

@@ -599,6 +599,36 @@ pub enum Error {
         /// Why its geodesic failed.
         error: Box<Error>,
     },
+    /// Fixed-step RK4 has no error control: its path's error, estimated by step doubling
+    /// ([`crate::geodesic::BoundaryValueOptions::tolerance`] bounds it), was too large.
+    #[error(
+        "RK4 with {steps} steps has an estimated path error of {estimated_error:e} rad, above the \
+         tolerance {tolerance:e} rad; {}",
+        if *suggested_steps <= crate::geodesic::MAX_RK4_STEPS {
+            format!(
+                "use about {suggested_steps} RK4 steps (--rk4-steps) or the adaptive integrator \
+                 (--integrator dopri5)"
+            )
+        } else {
+            format!(
+                "about {suggested_steps} RK4 steps would be needed, more than the cap {}: use \
+                 the adaptive integrator (--integrator dopri5)",
+                crate::geodesic::MAX_RK4_STEPS
+            )
+        }
+    )]
+    Rk4StepsTooFew {
+        /// The step count used.
+        steps: usize,
+        /// The estimated error of the path, `max |q_N - q_N/2|_inf / 15` over the shared step
+        /// boundaries (rad or m).
+        estimated_error: f64,
+        /// The accepted error (rad or m).
+        tolerance: f64,
+        /// A step count whose estimated error is about half the tolerance (fourth order:
+        /// `steps (2 estimated_error / tolerance)^(1/4)`).
+        suggested_steps: usize,
+    },
 }
 
 /// Why inverse kinematics along a Cartesian line stopped.

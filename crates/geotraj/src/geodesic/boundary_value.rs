@@ -139,6 +139,10 @@ pub struct SolveReport {
     /// The attempts that failed before the one that produced the path, first tried first
     /// (empty when the first attempt succeeded).
     pub failures: Vec<AttemptFailure>,
+    /// For a fixed-step RK4 path: the step-doubling estimate of its error in `q` (rad or m),
+    /// at most [`BoundaryValueOptions::tolerance`] (a larger one is
+    /// [`Error::Rk4StepsTooFew`]). `None` for the other methods, whose error is controlled.
+    pub rk4_error_estimate: Option<f64>,
 }
 
 /// The method that produced a geodesic.
@@ -452,6 +456,7 @@ fn from_closed_form(c: CollocationSolution, goal: JointVector) -> Geodesic {
                 tail: c.tail,
             },
             failures: Vec::new(),
+            rk4_error_estimate: None,
         },
     }
 }
@@ -478,6 +483,7 @@ fn collocated(c: CollocationSolution, goal: JointVector) -> Geodesic {
                 continuation_solves: c.continuation_solves,
             },
             failures: Vec::new(),
+            rk4_error_estimate: None,
         },
     }
 }

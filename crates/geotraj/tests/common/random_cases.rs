@@ -5,8 +5,8 @@
 //! two ends inside the limits (the goal sometimes as the tool pose of a configuration), a
 //! metric in the `parse_metric` grammar and random options. [`run_case`] plans it under
 //! `catch_unwind` and judges the outcome: a success must have finite samples, the exact sample
-//! count, both ends met and, for a 6-joint arm in the pure pose metric integrated adaptively,
-//! the tool on the straight line to 1e-8 m; a failure must be a typed error; nothing may
+//! count, both ends met and, for a 6-joint arm in the pure pose metric (any integrator, RK4
+//! included), the tool on the straight line to 1e-8 m; a failure must be a typed error; nothing may
 //! panic.
 #![allow(dead_code)] // The test and the example use different parts.
 
@@ -340,11 +340,9 @@ fn judge(case: &Case, traj: &Trajectory, target: Option<&IsometryMatrix3<f64>>) 
             }
         }
     }
-    // The straight-line oracle needs an accurate path: an adaptive integration or collocation.
-    // A fixed RK4 step's accuracy is the step count's (near a wrist singularity, 811 steps
-    // leave the line by 7.6e-7 m at a peak joint speed of 250 rad/s).
-    let adaptive = !matches!(o.integrator, Integrator::Rk4 { .. });
-    if case.robot.dof() == 6 && case.metric == "pose" && adaptive {
+    // The straight-line oracle holds for every integrator: fixed-step RK4 estimates its own
+    // error and fails with `Rk4StepsTooFew` rather than return a path off the line.
+    if case.robot.dof() == 6 && case.metric == "pose" {
         let line = cartesian_deviation(traj).line_distance;
         if line > 1e-8 {
             return Some(format!("the tool leaves the straight line by {line:e} m"));

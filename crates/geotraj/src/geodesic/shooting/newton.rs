@@ -8,6 +8,7 @@
 use super::dopri5::Dopri5Options;
 use super::initial_guess::{closed_form_initial_velocity, joint_line_velocity};
 use super::integrator::{integrate, integrate_path_on_grid, Integration, Integrator};
+use super::rk4::rk4_error_estimate;
 use super::sensitivity::{broyden_update, shooting_jacobian};
 use crate::error::Error;
 use crate::geodesic::boundary_value::{
@@ -292,6 +293,15 @@ pub(crate) fn shoot_with_newton(
             }
         }
     }
+    let rk4_error_estimate = match options.integrator {
+        Integrator::Rk4 { steps } => {
+            let (estimate, evals) = rk4_path_error(robot, metric, guards, &q0, &v, &run, steps)?;
+            evaluations += evals;
+            check_rk4_error(steps, estimate, options.tolerance)?;
+            Some(estimate)
+        }
+        Integrator::Dopri5(_) => None,
+    };
     let steps = run.path.grid().len() - 1;
     Ok(Geodesic {
         path: run.path,
@@ -306,6 +316,50 @@ pub(crate) fn shoot_with_newton(
             evaluations,
             method: SolvedBy::Shooting,
             failures: Vec::new(),
+            rk4_error_estimate,
         },
+    })
+}
+
+/// The step-doubling error estimate of the RK4 path `run` from `(q0, v0)`
+/// ([`rk4_error_estimate`]), with its evaluations. Where the doubled steps themselves fail
+/// (a runaway or a singular metric the finer steps passed), the estimate is infinite.
+fn rk4_path_error(
+    robot: &Robot,
+    metric: &Metric,
+    guards: Guards,
+    q0: &JointVector,
+    v0: &JointVector,
+    run: &Integration,
+    steps: usize,
+) -> Result<(f64, usize), Error> {
+    let sys = GeodesicSystem::new(robot, metric, guards, v0);
+    let y0 = PathState { q: *q0, v: *v0 };
+    match rk4_error_estimate(&sys, &y0, &run.path, steps) {
+        Ok(x) => Ok(x),
+        Err(e @ Error::SolveTimeExceeded { .. }) => Err(e),
+        Err(_) => Ok((f64::INFINITY, 0)),
+    }
+}
+
+/// [`Error::Rk4StepsTooFew`] when the RK4 path's estimated error exceeds `tolerance` (or is not
+/// finite). The suggested count halves the error against the tolerance for a fourth-order
+/// method, `steps (2 estimate / tolerance)^(1/4)`, and at least doubles `steps` when the
+/// estimate is infinite.
+fn check_rk4_error(steps: usize, estimate: f64, tolerance: f64) -> Result<(), Error> {
+    if estimate <= tolerance {
+        return Ok(());
+    }
+    let factor = (2.0 * estimate / tolerance).powf(0.25);
+    let suggested = if factor.is_finite() {
+        (steps as f64 * factor).ceil().min(usize::MAX as f64 / 2.0) as usize
+    } else {
+        steps.saturating_mul(2)
+    };
+    Err(Error::Rk4StepsTooFew {
+        steps,
+        estimated_error: estimate,
+        tolerance,
+        suggested_steps: suggested.max(steps + 1),
     })
 }

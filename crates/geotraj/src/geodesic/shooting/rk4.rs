@@ -57,3 +57,45 @@ pub fn rk4_on_grid(sys: &GeodesicSystem, y0: &PathState, grid: &[f64]) -> Result
     }
     Ok(y)
 }
+
+/// The step-doubling (Richardson) estimate of the error in `q` of `path`, the `steps`-step RK4
+/// path from `y0`, with the right-hand-side evaluations it took.
+///
+/// RK4 over the same interval with steps twice as long (on the path's even step boundaries,
+/// the last step single when `steps` is odd) has a global error about `2^4 = 16` times
+/// larger, so at those boundaries `q_N - q_true ~ (q_N/2 - q_N) / 15` (Hairer, Norsett and
+/// Wanner, Solving ODEs I, section II.4). The estimate is the largest `|q_N/2 - q_N|_inf / 15`
+/// over them. A one-step path is compared with two steps instead: `|q_1 - q_2|_inf 16 / 15`.
+/// The cost is half an integration.
+pub fn rk4_error_estimate(
+    sys: &GeodesicSystem,
+    y0: &PathState,
+    path: &GeodesicPath,
+    steps: usize,
+) -> Result<(f64, usize), Error> {
+    if steps == 1 {
+        let (halved, evaluations) = integrate_rk4(sys, y0, 2)?;
+        let diff = halved.end().q.sub(&path.end().q).max_abs();
+        return Ok((diff * 16.0 / 15.0, evaluations));
+    }
+    let h = 1.0 / steps as f64;
+    let fine = path.steps().unwrap_or(&[]);
+    let mut y = *y0;
+    let mut worst: f64 = 0.0;
+    let mut evaluations = 0;
+    let mut k = 0;
+    while k < steps {
+        sys.check_deadline()?;
+        let width = if k + 2 <= steps { 2 } else { 1 };
+        let f = sys.derivative(k as f64 * h, &y)?;
+        y = rk4_step(sys, k as f64 * h, &y, &f, width as f64 * h)?;
+        evaluations += 4;
+        k += width;
+        let reference = match fine.get(k) {
+            Some(step) => step.c[0].q,
+            None => path.end().q,
+        };
+        worst = worst.max(y.q.sub(&reference).max_abs());
+    }
+    Ok((worst / 15.0, evaluations))
+}
