@@ -148,12 +148,15 @@ fn rk4_is_fourth_order_on_the_paper_move() {
 fn rk4_boundary_value_solve_reaches_the_goal() {
     let robot = rs06l();
     let metric = Metric::pose(1e-3);
+    // 400 steps: at 200 the path's own error (about 4e-10 rad) exceeds the tolerance 1e-10,
+    // which is `Error::Rk4StepsTooFew` (tests/rk4_error.rs).
     let options = BoundaryValueOptions {
-        integrator: Integrator::Rk4 { steps: 200 },
+        integrator: Integrator::Rk4 { steps: 400 },
         ..Default::default()
     };
     let g = solve_geodesic(&robot, &metric, &TABLE3_START, &TABLE3_GOAL, &options).unwrap();
     assert!(g.report.residual <= 1e-10);
+    assert!(g.report.rk4_error_estimate.is_some_and(|e| e <= 1e-10));
 }
 
 #[test]

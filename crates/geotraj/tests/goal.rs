@@ -103,13 +103,14 @@ fn a_longer_branch_is_never_chosen() {
     let metric = Metric::pose(1.0);
     let pose = forward_kinematics(&robot, &TABLE3_GOAL);
     // A coarse fixed-step integrator keeps the eight solves quick; every branch is solved and
-    // measured the same way, so the comparison is unaffected.
+    // measured the same way, so the comparison is unaffected. 120 steps keep the path error
+    // within the tolerance 1e-8 rad (40 give 2.6e-7 rad: `Error::Rk4StepsTooFew`).
     let options = GoalOptions {
         regularization: Some(1.0),
         boundary_value: BoundaryValueOptions {
             max_iterations: 10,
             tolerance: 1e-8,
-            integrator: Integrator::Rk4 { steps: 40 },
+            integrator: Integrator::Rk4 { steps: 120 },
             ..Default::default()
         },
         ..Default::default()

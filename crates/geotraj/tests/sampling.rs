@@ -168,7 +168,8 @@ fn interpolated_samples_match_exact_ones_for_other_metrics_and_arms() {
             &TABLE3_START,
             &TABLE3_GOAL,
             TimeLaw::Uniform,
-            Integrator::Rk4 { steps: 200 },
+            // 400 steps: 200 leave a path error of 4e-10 rad, above the tolerance 1e-10.
+            Integrator::Rk4 { steps: 400 },
         ),
         "rs06l rk4",
         RK4_BOUNDS,

@@ -240,7 +240,8 @@ fn ros_durations_split_into_seconds_and_nanoseconds() {
 fn a_fixed_step_path_streams_as_it_collects() {
     let m = paper_move();
     let options = geotraj::geodesic::BoundaryValueOptions {
-        integrator: Integrator::Rk4 { steps: 50 },
+        // Enough steps for a path error within the default tolerance (1e-10 rad).
+        integrator: Integrator::Rk4 { steps: 400 },
         ..Default::default()
     };
     let g = geotraj::geodesic::solve_geodesic(
