@@ -52,3 +52,20 @@ fn random_cases_succeed_with_correct_samples_or_fail_with_a_typed_error() {
     let successes = outcomes.get("success").copied().unwrap_or(0);
     assert!(successes >= 60, "only {successes} successes: {outcomes:?}");
 }
+
+/// The two cases on which fixed-step RK4 once returned a path off the straight line (a wrist
+/// singularity passed too fast for its steps): now on the line or `Rk4StepsTooFew`.
+#[test]
+fn rk4_cases_once_off_the_line_are_on_it_or_a_typed_error() {
+    let robots = Robots::load();
+    for seed in [51551, 76054] {
+        let case = Case::new(seed, &robots, BUDGET);
+        match run_case(&case).outcome {
+            Outcome::Success => {}
+            Outcome::Error { message, .. } => {
+                assert!(message.contains("RK4 with"), "seed {seed}: {message}")
+            }
+            other => panic!("seed {seed}: {other:?}"),
+        }
+    }
+}
