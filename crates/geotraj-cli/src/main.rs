@@ -202,13 +202,14 @@ enum Command {
         /// Integrator: dopri5 (adaptive, default) or rk4 (fixed step, the paper's).
         #[arg(long, default_value = "dopri5")]
         integrator: String,
-        /// RK4 steps over the whole move (1 to 100000).
+        /// RK4 steps over the whole move (1 to 100000). A path whose error, estimated by step
+        /// doubling, exceeds --tolerance is an error that suggests a step count.
         #[arg(long, default_value_t = 2000)]
         rk4_steps: usize,
         /// DOPRI5 relative and absolute tolerance.
         #[arg(long, default_value_t = 1e-12)]
         integration_tolerance: f64,
-        /// Largest accepted endpoint error (rad).
+        /// Largest accepted endpoint error (rad); with rk4 also the largest estimated path error.
         #[arg(long, default_value_t = 1e-10)]
         tolerance: f64,
         /// Boundary-value method: auto (collocation for metrics with a kinetic term, falling

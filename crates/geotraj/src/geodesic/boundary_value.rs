@@ -33,7 +33,8 @@ pub enum InitialGuess {
 pub struct BoundaryValueOptions {
     /// The integrator.
     pub integrator: Integrator,
-    /// Largest accepted endpoint error `|q(1) - q1|_inf` (rad or m).
+    /// Largest accepted endpoint error `|q(1) - q1|_inf` (rad or m); for fixed-step RK4 also
+    /// the largest accepted estimated error of the path ([`SolveReport::rk4_error_estimate`]).
     pub tolerance: f64,
     /// Most Newton iterations.
     pub max_iterations: usize,
