@@ -163,8 +163,9 @@ fn all_branches_prints_a_row_per_branch_with_the_chosen_one_shortest() {
         "1e-8",
         "--integrator",
         "rk4",
+        // 120 steps keep the path error within the tolerance (40 give 2.6e-7 rad).
         "--rk4-steps",
-        "40",
+        "120",
         "--rate",
         "10",
         "--out",
