@@ -163,9 +163,10 @@ fn all_branches_prints_a_row_per_branch_with_the_chosen_one_shortest() {
         "1e-8",
         "--integrator",
         "rk4",
-        // 120 steps keep the path error within the tolerance (40 give 2.6e-7 rad).
+        // 200 steps keep the path error within the tolerance on every branch that solves (40
+        // give 2.6e-7 rad on the chosen one, 120 still 2.7e-8 rad on two others).
         "--rk4-steps",
-        "120",
+        "200",
         "--rate",
         "10",
         "--out",
