@@ -324,6 +324,9 @@ pub fn plan_summary(f: &PlanFacts) -> String {
                 "integration         {} steps, {} right-hand-side evaluations",
                 rep.steps, rep.evaluations
             );
+            if let Some(e) = rep.rk4_error_estimate {
+                let _ = writeln!(s, "rk4 error estimate  {e:.3e} rad (step doubling)");
+            }
         }
         SolvedBy::ClosedForm {
             degree,
