@@ -2,7 +2,7 @@
 //! the built-in arms and the vendored URDFs; random ends, metrics and options), each of which
 //! must either succeed and pass the oracle of `common/random_cases.rs` (finite samples, the
 //! exact sample count, both ends met, the straight tool line for 6-joint arms in the pose
-//! metric when integrated adaptively) or return a typed error, never panic, and finish within
+//! metric, whatever the integrator) or return a typed error, never panic, and finish within
 //! its work budget.
 //! `cargo run --release --example random_suite -- CASES` runs as many as asked for.
 
@@ -51,4 +51,21 @@ fn random_cases_succeed_with_correct_samples_or_fail_with_a_typed_error() {
     // The suite is worth running only if most cases exercise the oracle.
     let successes = outcomes.get("success").copied().unwrap_or(0);
     assert!(successes >= 60, "only {successes} successes: {outcomes:?}");
+}
+
+/// The two cases on which fixed-step RK4 once returned a path off the straight line (a wrist
+/// singularity passed too fast for its steps): now on the line or `Rk4StepsTooFew`.
+#[test]
+fn rk4_cases_once_off_the_line_are_on_it_or_a_typed_error() {
+    let robots = Robots::load();
+    for seed in [51551, 76054] {
+        let case = Case::new(seed, &robots, BUDGET);
+        match run_case(&case).outcome {
+            Outcome::Success => {}
+            Outcome::Error { message, .. } => {
+                assert!(message.contains("RK4 with"), "seed {seed}: {message}")
+            }
+            other => panic!("seed {seed}: {other:?}"),
+        }
+    }
 }
